@@ -1,0 +1,234 @@
+// Copyright (c) 2026 DAQM contributors. Header-only, C++17.
+#ifndef CGAL_DEFORMATION_AWARE_QUAD_MESHING_DEFORMATION_METRIC_H
+#define CGAL_DEFORMATION_AWARE_QUAD_MESHING_DEFORMATION_METRIC_H
+
+#include <CGAL/Deformation_aware_quad_meshing/curvature.h>
+#include <CGAL/Deformation_aware_quad_meshing/extremal_combiners.h>
+#include <CGAL/Deformation_aware_quad_meshing/metric_policies.h>
+#include <CGAL/Deformation_aware_quad_meshing/orientation_guidance.h>
+
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <optional>
+
+namespace CGAL {
+namespace Deformation_aware_quad_meshing {
+
+/// \ingroup PkgDAQMRef
+/// What `compute_deformation_metric()` did.
+struct Deformation_metric_report {
+  std::size_t faces = 0, vertices = 0, poses = 0;
+  /// Face statuses per pose (degenerate or flipped faces are skipped for that pose).
+  std::vector<Pose_face_counts> pose_faces;
+  std::size_t skipped_contributions = 0;
+  /// Faces without any valid contribution (degenerate in pose 0): their metric
+  /// is the average of their neighbours' (breadth first), world tensors.
+  std::size_t filled_faces = 0;
+  unsigned passes = 0;
+  double seconds_total = 0., seconds_curvature = 0.;
+};
+
+namespace internal {
+
+template <typename M, typename = void>
+struct is_scaled_identity_metric : std::false_type {};
+template <typename M>
+struct is_scaled_identity_metric<M, std::enable_if_t<M::is_scaled_identity>> : std::true_type {};
+
+template <typename G, typename = void>
+struct is_no_guidance : std::false_type {};
+template <typename G>
+struct is_no_guidance<G, std::enable_if_t<G::is_none>> : std::true_type {};
+
+/// Faces that received no contribution take the average world tensor of their
+/// already-known neighbours, ring by ring; returns how many were filled.
+template <typename Domain>
+std::size_t fill_missing_metrics(const Domain& d, std::vector<Eigen::Matrix3d>& world, std::vector<char>& known) {
+  std::size_t filled = 0;
+  for (bool progress = true; progress;) {
+    progress = false;
+    std::vector<std::size_t> now;
+    std::vector<Eigen::Matrix3d> value;
+    for (std::size_t f = 0; f < d.number_of_faces(); ++f) {
+      if (known[f]) continue;
+      Eigen::Matrix3d s = Eigen::Matrix3d::Zero();
+      int n = 0;
+      for (int k = 0; k < 3; ++k) {
+        const std::int64_t g = d.face_neighbours[f][k];
+        if (g >= 0 && known[g]) { s += world[g]; ++n; }
+      }
+      if (n > 0) { now.push_back(f); value.push_back(s / n); }
+    }
+    for (std::size_t j = 0; j < now.size(); ++j) { world[now[j]] = value[j]; known[now[j]] = 1; ++filled; progress = true; }
+  }
+  for (std::size_t f = 0; f < d.number_of_faces(); ++f)
+    if (!known[f]) { world[f] = d.frames[f].world(Tangent_tensor::identity()); ++filled; }  // no valid face in its component
+  return filled;
+}
+
+} // namespace internal
+
+/// \ingroup PkgDAQMRef
+/// The deformation-aware metric and orientation guidance on the reference
+/// pose (sections 4 and 5): for every pose streamed from `poses` (a
+/// `PoseRange`), per-face Jacobians J_0i, the pose metric g_i of `metric` (a
+/// `PoseMetric`) pulled back as g_0i = J_0i^T g_i J_0i and fed to `combiner`
+/// (an `ExtremalCombiner`, which may ask for several passes), and the guidance
+/// d_i of `guidance` pulled back with J_0i^-1 and 4-RoSy averaged.
+///
+/// Outputs: `face_metric_map` (face -> `Eigen::Matrix3d`, the combined metric as
+/// a symmetric world tensor acting on tangent vectors of pose 0, zero along the
+/// normal) and `face_guidance_map` (face -> `Guidance_direction`).
+///
+/// A face that is degenerate or flipped in a pose contributes nothing for that
+/// pose (counted in the report); a face degenerate in pose 0 takes its
+/// neighbours' metric.
+///
+/// Named parameters: `vertex_point_map` (pose 0; default the mesh's points),
+/// `number_of_threads` (0 = all), `jet_fitting_rings` (2), `progress_callback`.
+template <typename TriangleMesh, typename PoseRange, typename PoseMetric, typename Combiner, typename Guidance,
+          typename FaceMetricMap, typename FaceGuidanceMap,
+          typename NamedParameters = CGAL::parameters::Default_named_parameters>
+Deformation_metric_report compute_deformation_metric(const TriangleMesh& mesh, const PoseRange& poses,
+                                                     const PoseMetric& metric, Combiner& combiner,
+                                                     const Guidance& guidance, FaceMetricMap face_metric_map,
+                                                     FaceGuidanceMap face_guidance_map,
+                                                     const NamedParameters& np = CGAL::parameters::default_values()) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                                get_const_property_map(CGAL::vertex_point, mesh));
+  const int threads = internal::choose(np, internal_np::number_of_threads_t{}, 0);
+  const int rings = internal::choose(np, internal_np::jet_fitting_rings_t{}, 2);
+  const Progress_callback progress = internal::choose(np, internal_np::progress_callback_t{}, Progress_callback());
+
+  using Domain = internal::Triangle_domain<TriangleMesh>;
+  const Domain domain(mesh, vpm);
+  const std::size_t nf = domain.number_of_faces(), np_ = poses.number_of_poses();
+  constexpr bool fast_metric = internal::is_scaled_identity_metric<PoseMetric>::value;
+  constexpr bool no_guidance = internal::is_no_guidance<Guidance>::value;
+  // A member, not necessarily constexpr: runtime-selected policies decide per object.
+  const bool need_curvature = metric.requires_curvature || guidance.requires_curvature;
+
+  Deformation_metric_report report;
+  report.faces = nf;
+  report.vertices = domain.number_of_vertices();
+  report.poses = np_;
+  report.pose_faces.resize(np_);
+
+  internal::Pose_geometry<Domain> pose(domain);
+  std::unique_ptr<internal::Jet_fitter> fitter;
+  if (need_curvature) fitter = std::make_unique<internal::Jet_fitter>(domain, rings);
+  std::vector<Principal_curvatures> curvatures;
+  Rosy_guidance_accumulator rosy;
+  rosy.begin(nf);
+  combiner.begin(nf);
+
+  for (unsigned pass = 0;; ++pass) {
+    combiner.begin_pass(pass);
+    const bool guide = pass == 0 && !no_guidance;
+    for (std::size_t i = 0; i < np_; ++i) {
+      const bool combine = combiner.uses_pose(i, pass);
+      if (!combine && !guide) continue;
+      poses.visit_pose(i, [&](const auto& pose_vpm) { pose.load(pose_vpm, threads); });
+      if (need_curvature) {
+        const auto t0 = Clock::now();
+        fitter->fit(pose.points(), internal::pose_vertex_normals(domain, pose), curvatures, threads);
+        report.seconds_curvature += std::chrono::duration<double>(Clock::now() - t0).count();
+      }
+      std::atomic<std::size_t> counts[4] = {{0}, {0}, {0}, {0}};
+      internal::parallel_chunks(nf, threads, [&](std::size_t b, std::size_t e) {
+        std::size_t local[4] = {0, 0, 0, 0};
+        Face_pose_data data;
+        data.pose = i;
+        data.mesh_scale = domain.mesh_scale;
+        for (std::size_t f = b; f < e; ++f) {
+          const Face_pose_status s = pose.status(f);
+          ++local[int(s)];
+          if (s != Face_pose_status::valid) continue;
+          if constexpr (fast_metric && no_guidance) {
+            combiner.add(f, i, pose.euclidean_pullback(f) * metric.scale());
+          } else {
+            data.face = f;
+            pose.jacobian(f, data.frame, data.jacobian);
+            if (need_curvature) data.shape_operator = internal::face_shape_operator(curvatures, domain.triangles[f], data.frame);
+            if (combine) combiner.add(f, i, pullback(metric(data), data.jacobian));
+            if constexpr (!no_guidance)
+              if (guide) rosy.add(f, data.jacobian.inverse() * guidance(data));
+          }
+        }
+        for (int k = 0; k < 4; ++k) counts[k] += local[k];
+      });
+      if (pass == 0) {
+        Pose_face_counts& c = report.pose_faces[i];
+        c.valid = counts[0];
+        c.degenerate_reference = counts[1];
+        c.degenerate = counts[2];
+        c.flipped = counts[3];
+        report.skipped_contributions += c.degenerate + c.flipped;
+      }
+      if (progress) progress("metric pass " + std::to_string(pass + 1), double(i + 1) / double(np_));
+    }
+    if (!combiner.end_pass()) { report.passes = pass + 1; break; }
+  }
+
+  std::vector<Eigen::Matrix3d> world(nf);
+  std::vector<char> known(nf, 0);
+  for (std::size_t f = 0; f < nf; ++f) {
+    const Tangent_tensor g = combiner.result(f);
+    known[f] = !domain.degenerate[f] && g.determinant() > 0. && g.is_finite();
+    world[f] = known[f] ? domain.frames[f].world(g) : Eigen::Matrix3d::Zero();
+  }
+  report.filled_faces = internal::fill_missing_metrics(domain, world, known);
+  for (std::size_t f = 0; f < nf; ++f) {
+    put(face_metric_map, domain.faces[f], world[f]);
+    Guidance_direction gd;
+    const auto r = rosy.result(f);
+    gd.direction = domain.frames[f].world(r.first);
+    gd.weight = domain.degenerate[f] ? 0. : r.second;
+    put(face_guidance_map, domain.faces[f], gd);
+  }
+  report.seconds_total = std::chrono::duration<double>(Clock::now() - start).count();
+  return report;
+}
+
+/// \ingroup PkgDAQMRef
+/// Complexity of a metric: integral of sqrt(det g) dA over the reference
+/// pose, the g-area, i.e. the number of unit squares of g. The paper writes
+/// det g; sqrt(det g) is the area element of g, so it is what equal element
+/// counts require (scaling g by s scales it by s, det g by s^2).
+template <typename TriangleMesh, typename FaceMetricMap,
+          typename NamedParameters = CGAL::parameters::Default_named_parameters>
+double metric_complexity(const TriangleMesh& mesh, FaceMetricMap face_metric_map,
+                         const NamedParameters& np = CGAL::parameters::default_values()) {
+  auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                                get_const_property_map(CGAL::vertex_point, mesh));
+  const internal::Triangle_domain<TriangleMesh> d(mesh, vpm);
+  double sum = 0.;
+  for (std::size_t f = 0; f < d.number_of_faces(); ++f) {
+    if (d.degenerate[f]) continue;
+    const double det = d.frames[f].local(Eigen::Matrix3d(get(face_metric_map, d.faces[f]))).determinant();
+    sum += d.areas[f] * std::sqrt(std::max(det, 0.));
+  }
+  return sum;
+}
+
+/// \ingroup PkgDAQMRef
+/// Scales the metric in place so that its complexity equals `target`
+/// (normalisation to equal complexity, section 7); returns the factor.
+template <typename TriangleMesh, typename FaceMetricMap,
+          typename NamedParameters = CGAL::parameters::Default_named_parameters>
+double normalize_metric_complexity(const TriangleMesh& mesh, FaceMetricMap face_metric_map, double target,
+                                   const NamedParameters& np = CGAL::parameters::default_values()) {
+  const double current = metric_complexity(mesh, face_metric_map, np);
+  if (!(current > 0.)) throw std::invalid_argument("normalize_metric_complexity: the metric has zero complexity");
+  const double s = target / current;
+  for (auto f : CGAL::faces(mesh)) put(face_metric_map, f, Eigen::Matrix3d(get(face_metric_map, f) * s));
+  return s;
+}
+
+} // namespace Deformation_aware_quad_meshing
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,87 @@
+// Copyright (c) 2026 DAQM contributors. Header-only, C++17.
+#ifndef CGAL_DEFORMATION_AWARE_QUAD_MESHING_EXAMPLE_POSES_H
+#define CGAL_DEFORMATION_AWARE_QUAD_MESHING_EXAMPLE_POSES_H
+
+#include <CGAL/Deformation_aware_quad_meshing/pose_set.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+namespace CGAL {
+namespace Deformation_aware_quad_meshing {
+
+/// Parameters of the bundled example: a capsule "arm" along x, upper arm on
+/// [0, length/2], forearm beyond, bent at the elbow about z by linear blend
+/// skinning while the forearm stretches along its axis.
+struct Arm_example {
+  double length = 4., radius = 0.5;
+  int around = 48;                 ///< vertices per ring
+  int along = 64;                  ///< rings on the cylindrical part
+  int cap_rings = 12;              ///< rings per hemispherical cap
+  double max_bend_degrees = 100.;  ///< elbow angle of the last pose
+  double max_stretch = 1.35;       ///< forearm stretch factor of the last pose
+  double blend_width = 0.5;        ///< half width of the skinning blend around the elbow
+};
+
+/// The arm in `poses` poses (pose 0 straight and unstretched, then bending
+/// and stretching linearly to the maximum) as a `Pose_set`.
+template <typename Point = CGAL::Epick::Point_3>
+Pose_set<Point> make_arm_poses(std::size_t poses, const Arm_example& a = Arm_example()) {
+  if (poses == 0) throw std::invalid_argument("make_arm_poses: at least one pose");
+  // Profile (x, rho): cap, cylinder, cap; the tips are single vertices.
+  std::vector<std::pair<double, double>> profile;
+  const double pi = 3.14159265358979323846;
+  for (int k = 1; k <= a.cap_rings; ++k) {
+    const double phi = pi / 2. * (1. - double(k) / a.cap_rings);
+    profile.push_back({-a.radius * std::sin(phi), a.radius * std::cos(phi)});
+  }
+  for (int k = 1; k < a.along; ++k) profile.push_back({a.length * k / a.along, a.radius});
+  for (int k = 0; k < a.cap_rings; ++k) {
+    const double phi = pi / 2. * double(k) / a.cap_rings;
+    profile.push_back({a.length + a.radius * std::sin(phi), a.radius * std::cos(phi)});
+  }
+  std::vector<Eigen::Vector3d> rest;
+  rest.push_back({-a.radius, 0., 0.});
+  for (const auto& [x, rho] : profile)
+    for (int j = 0; j < a.around; ++j) {
+      const double t = 2. * pi * j / a.around;
+      rest.push_back({x, rho * std::cos(t), rho * std::sin(t)});
+    }
+  rest.push_back({a.length + a.radius, 0., 0.});
+  const std::size_t tip = rest.size() - 1, rings = profile.size();
+  auto ring_vertex = [&](std::size_t r, int j) { return std::size_t(1 + r * a.around + (j % a.around)); };
+
+  CGAL::Surface_mesh<Point> mesh;
+  for (const auto& p : rest) mesh.add_vertex(Point(p.x(), p.y(), p.z()));
+  using V = typename CGAL::Surface_mesh<Point>::Vertex_index;
+  auto tri = [&](std::size_t i, std::size_t j, std::size_t k) { mesh.add_face(V(i), V(j), V(k)); };
+  for (int j = 0; j < a.around; ++j) tri(0, ring_vertex(0, j + 1), ring_vertex(0, j));
+  for (std::size_t r = 0; r + 1 < rings; ++r)
+    for (int j = 0; j < a.around; ++j) {
+      tri(ring_vertex(r, j), ring_vertex(r, j + 1), ring_vertex(r + 1, j + 1));
+      tri(ring_vertex(r, j), ring_vertex(r + 1, j + 1), ring_vertex(r + 1, j));
+    }
+  for (int j = 0; j < a.around; ++j) tri(tip, ring_vertex(rings - 1, j), ring_vertex(rings - 1, j + 1));
+
+  Pose_set<Point> set(mesh, "arm pose 0");
+  const Eigen::Vector3d elbow(a.length / 2., 0., 0.);
+  for (std::size_t i = 1; i < poses; ++i) {
+    const double s = double(i) / double(poses - 1);
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(s * a.max_bend_degrees * pi / 180., Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Matrix3d S = Eigen::Vector3d(1. + s * (a.max_stretch - 1.), 1., 1.).asDiagonal();
+    std::vector<Point> p;
+    for (const auto& x : rest) {
+      const double u = std::clamp((x.x() - (elbow.x() - a.blend_width)) / (2. * a.blend_width), 0., 1.);
+      const double w = u * u * (3. - 2. * u);
+      const Eigen::Vector3d y = (1. - w) * x + w * (elbow + R * S * (x - elbow));
+      p.emplace_back(y.x(), y.y(), y.z());
+    }
+    set.add_pose(std::move(p), "arm pose " + std::to_string(i));
+  }
+  return set;
+}
+
+} // namespace Deformation_aware_quad_meshing
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,185 @@
+// Copyright (c) 2026 DAQM contributors. Header-only, C++17.
+#ifndef CGAL_DEFORMATION_AWARE_QUAD_MESHING_EXTREMAL_COMBINERS_H
+#define CGAL_DEFORMATION_AWARE_QUAD_MESHING_EXTREMAL_COMBINERS_H
+
+#include <CGAL/Deformation_aware_quad_meshing/internal/loewner_extremum.h>
+
+#include <atomic>
+#include <vector>
+
+namespace CGAL {
+namespace Deformation_aware_quad_meshing {
+
+/// \ingroup PkgDAQMRef
+/// \name Models of the `ExtremalCombiner` concept (doc/concepts.md).
+/// A combiner receives the pulled-back metrics g_0i one pose at a time, in
+/// passes over the pose stream; memory is O(faces) whatever the number of
+/// poses. `add()` may run concurrently for distinct faces.
+/// @{
+
+/// The static baseline: g_0 alone (pose 0 must be streamed).
+class Reference_combiner {
+public:
+  void begin(std::size_t faces) { m_g.assign(faces, Tangent_tensor()); }
+  bool uses_pose(std::size_t pose, unsigned) const { return pose == 0; }
+  void begin_pass(unsigned) {}
+  void add(std::size_t f, std::size_t pose, const Tangent_tensor& g) { if (pose == 0) m_g[f] = g; }
+  bool end_pass() { return false; }
+  Tangent_tensor result(std::size_t f) const { return m_g[f]; }
+  static const char* name() { return "reference"; }
+
+private:
+  std::vector<Tangent_tensor> m_g;
+};
+
+/// Average metric, equation (1), over the poses that contributed to the face.
+class Average_combiner {
+public:
+  void begin(std::size_t faces) { m_sum.assign(faces, Tangent_tensor()); m_count.assign(faces, 0); }
+  bool uses_pose(std::size_t, unsigned) const { return true; }
+  void begin_pass(unsigned) {}
+  void add(std::size_t f, std::size_t, const Tangent_tensor& g) { m_sum[f] += g; ++m_count[f]; }
+  bool end_pass() { return false; }
+  Tangent_tensor result(std::size_t f) const {
+    return m_count[f] ? m_sum[f] * (1. / double(m_count[f])) : Tangent_tensor();
+  }
+  static const char* name() { return "average"; }
+
+private:
+  std::vector<Tangent_tensor> m_sum;
+  std::vector<unsigned> m_count;
+};
+
+/// The paper's approximate maximum, equation (4): eigenvectors of the average,
+/// eigenvalues lambda_a/b = max_i g_0i(d_a/b, d_a/b). Pass 0 averages, pass 1
+/// takes the maxima; with `conservative`, pass 2 finds c = max_i lambda_max(G^-1 g_0i)
+/// (<= 2 by Appendix A) and the result is c G, which dominates every g_0i.
+class Approximate_maximum_combiner {
+public:
+  explicit Approximate_maximum_combiner(bool conservative = false) : m_conservative(conservative) {}
+  void begin(std::size_t faces) {
+    m_average.begin(faces);
+    m_direction.assign(faces, Eigen::Vector2d::UnitX());
+    m_max.assign(faces, Eigen::Vector2d::Zero());
+    m_factor.assign(faces, 1.);
+  }
+  bool uses_pose(std::size_t, unsigned) const { return true; }
+  void begin_pass(unsigned pass) { m_pass = pass; }
+  void add(std::size_t f, std::size_t pose, const Tangent_tensor& g) {
+    if (m_pass == 0) return m_average.add(f, pose, g);
+    if (m_pass == 1) {
+      const Eigen::Vector2d a = m_direction[f], b(-a.y(), a.x());
+      m_max[f] = m_max[f].cwiseMax(Eigen::Vector2d(g(a), g(b)));
+      return;
+    }
+    m_factor[f] = std::max(m_factor[f], unscaled(f).max_ratio(g));
+  }
+  bool end_pass() {
+    if (m_pass == 0)
+      for (std::size_t f = 0; f < m_direction.size(); ++f) m_direction[f] = m_average.result(f).major_eigenvector();
+    return m_pass == 0 || (m_pass == 1 && m_conservative);
+  }
+  Tangent_tensor result(std::size_t f) const { return unscaled(f) * m_factor[f]; }
+  /// The per-face factor c of the conservative scaling (1 when not requested).
+  double conservative_factor(std::size_t f) const { return m_factor[f]; }
+  static const char* name() { return "max"; }
+
+private:
+  Tangent_tensor unscaled(std::size_t f) const {
+    const Eigen::Vector2d a = m_direction[f], b(-a.y(), a.x());
+    return Tangent_tensor::from_eigen(m_max[f].x(), a, m_max[f].y(), b);
+  }
+  bool m_conservative;
+  unsigned m_pass = 0;
+  Average_combiner m_average;
+  std::vector<Eigen::Vector2d> m_direction, m_max;
+  std::vector<double> m_factor;
+};
+
+/// Exact extremum of the Loewner order, beyond the paper. Maximum: the
+/// minimum-determinant G with G >= g_0i for all i, i.e. the exact solution of
+/// (3) (G(v,v) >= max_i g_0i(v,v) for all v is G - g_0i positive semidefinite).
+/// Minimum: the maximum-determinant G <= g_0i, obtained as the inverse of the
+/// maximum of the inverses. Each face keeps its optimum and at most three
+/// supporting constraints; since a constraint dropped earlier can become
+/// violated when the optimum moves, the poses are streamed again until a pass
+/// changes nothing (or `max_passes` is reached; see `unconverged_faces()`).
+template <bool Minimum>
+class Exact_extremum_combiner {
+public:
+  explicit Exact_extremum_combiner(unsigned max_passes = 8) : m_max_passes(std::max(2u, max_passes)) {}
+  void begin(std::size_t faces) {
+    m_state.assign(faces, internal::Loewner_support());
+    m_changed.assign(faces, 0);
+    m_unconverged = 0;
+  }
+  bool uses_pose(std::size_t, unsigned) const { return true; }
+  void begin_pass(unsigned pass) { m_pass = pass; std::fill(m_changed.begin(), m_changed.end(), 0); }
+  void add(std::size_t f, std::size_t, const Tangent_tensor& g) {
+    if (m_state[f].insert(Minimum ? g.inverse() : g)) m_changed[f] = 1;
+  }
+  bool end_pass() {
+    std::size_t changed = 0;
+    for (char c : m_changed) changed += c;
+    m_passes = m_pass + 1;
+    if (m_pass == 0) return true;
+    if (changed == 0) return false;
+    if (m_passes >= m_max_passes) { m_unconverged = changed; return false; }
+    return true;
+  }
+  Tangent_tensor result(std::size_t f) const {
+    const auto& s = m_state[f];
+    if (s.size == 0) return Tangent_tensor();
+    return Minimum ? s.G.inverse() : s.G;
+  }
+  unsigned passes() const { return m_passes; }
+  std::size_t unconverged_faces() const { return m_unconverged; }
+  static const char* name() { return Minimum ? "min" : "exact-max"; }
+
+private:
+  unsigned m_max_passes, m_pass = 0, m_passes = 0;
+  std::size_t m_unconverged = 0;
+  std::vector<internal::Loewner_support> m_state;
+  std::vector<char> m_changed;
+};
+
+using Exact_maximum_combiner = Exact_extremum_combiner<false>;
+using Minimum_combiner = Exact_extremum_combiner<true>;
+
+/// alpha G_max + (1 - alpha) G_min (section 8 suggests it where both stretching
+/// and squeezing matter); both exact extrema are streamed side by side.
+class Blend_combiner {
+public:
+  explicit Blend_combiner(double alpha = 0.5, unsigned max_passes = 8)
+      : m_alpha(alpha), m_max(max_passes), m_min(max_passes) {}
+  void begin(std::size_t faces) { m_max.begin(faces); m_min.begin(faces); m_max_done = m_min_done = false; }
+  bool uses_pose(std::size_t, unsigned) const { return true; }
+  void begin_pass(unsigned pass) {
+    if (!m_max_done) m_max.begin_pass(pass);
+    if (!m_min_done) m_min.begin_pass(pass);
+  }
+  void add(std::size_t f, std::size_t pose, const Tangent_tensor& g) {
+    if (!m_max_done) m_max.add(f, pose, g);
+    if (!m_min_done) m_min.add(f, pose, g);
+  }
+  bool end_pass() {
+    if (!m_max_done) m_max_done = !m_max.end_pass();
+    if (!m_min_done) m_min_done = !m_min.end_pass();
+    return !(m_max_done && m_min_done);
+  }
+  Tangent_tensor result(std::size_t f) const { return m_max.result(f) * m_alpha + m_min.result(f) * (1. - m_alpha); }
+  static const char* name() { return "blend"; }
+
+private:
+  double m_alpha;
+  Exact_maximum_combiner m_max;
+  Minimum_combiner m_min;
+  bool m_max_done = false, m_min_done = false;
+};
+
+/// @}
+
+} // namespace Deformation_aware_quad_meshing
+} // namespace CGAL
+
+#endif

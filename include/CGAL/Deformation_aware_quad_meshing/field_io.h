@@ -1,0 +1,113 @@
+// Copyright (c) 2026 DAQM contributors. Header-only, C++17.
+#ifndef CGAL_DEFORMATION_AWARE_QUAD_MESHING_FIELD_IO_H
+#define CGAL_DEFORMATION_AWARE_QUAD_MESHING_FIELD_IO_H
+
+#include <CGAL/Deformation_aware_quad_meshing/orientation_guidance.h>
+#include <CGAL/Deformation_aware_quad_meshing/pose_set.h>
+
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Surface_mesh/IO/PLY.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+namespace CGAL {
+namespace Deformation_aware_quad_meshing {
+
+namespace internal {
+inline const std::array<const char*, 6>& tensor_property_names() {
+  static const std::array<const char*, 6> n = {"g_xx", "g_xy", "g_xz", "g_yy", "g_yz", "g_zz"};
+  return n;
+}
+inline const std::array<const char*, 4>& guidance_property_names() {
+  static const std::array<const char*, 4> n = {"d_x", "d_y", "d_z", "d_w"};
+  return n;
+}
+} // namespace internal
+
+/// \ingroup PkgDAQMRef
+/// Writes the frame-free field file: the reference mesh (binary PLY) with,
+/// per face, the metric as a symmetric world tensor (`g_xx g_xy g_xz g_yy g_yz
+/// g_zz`) and the guidance as a world direction and weight (`d_x d_y d_z d_w`).
+template <typename Point, typename FaceMetricMap, typename FaceGuidanceMap>
+void write_field_ply(const std::string& file, CGAL::Surface_mesh<Point> mesh, FaceMetricMap metric,
+                     FaceGuidanceMap guidance) {
+  using F = typename CGAL::Surface_mesh<Point>::Face_index;
+  std::array<typename CGAL::Surface_mesh<Point>::template Property_map<F, double>, 10> maps;
+  const auto& tn = internal::tensor_property_names();
+  const auto& gn = internal::guidance_property_names();
+  for (int k = 0; k < 6; ++k) maps[k] = mesh.template add_property_map<F, double>(std::string("f:") + tn[k], 0.).first;
+  for (int k = 0; k < 4; ++k) maps[6 + k] = mesh.template add_property_map<F, double>(std::string("f:") + gn[k], 0.).first;
+  const int idx[6][2] = {{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}};
+  for (F f : mesh.faces()) {
+    const Eigen::Matrix3d g = get(metric, f);
+    for (int k = 0; k < 6; ++k) maps[k][f] = g(idx[k][0], idx[k][1]);
+    const Guidance_direction d = get(guidance, f);
+    for (int k = 0; k < 3; ++k) maps[6 + k][f] = d.direction[k];
+    maps[9][f] = d.weight;
+  }
+  std::ofstream out(file, std::ios::binary);
+  if (!out) throw Input_error("cannot write " + file);
+  CGAL::IO::set_binary_mode(out);
+  if (!CGAL::IO::write_PLY(out, mesh) || !out) throw Input_error("failed writing " + file);
+}
+
+/// \ingroup PkgDAQMRef
+/// Reads a field file written by `write_field_ply()` into `mesh` and the two
+/// face property maps (created on `mesh` as "f:metric" and "f:guidance").
+template <typename Point>
+void read_field_ply(const std::string& file, CGAL::Surface_mesh<Point>& mesh) {
+  using F = typename CGAL::Surface_mesh<Point>::Face_index;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw Input_error(file + ": cannot be opened");
+  mesh.clear();
+  if (!CGAL::IO::read_PLY(in, mesh)) throw Input_error(file + ": not a readable PLY mesh");
+  const auto& tn = internal::tensor_property_names();
+  const auto& gn = internal::guidance_property_names();
+  std::array<typename CGAL::Surface_mesh<Point>::template Property_map<F, double>, 10> maps;
+  for (int k = 0; k < 10; ++k) {
+    const std::string name = std::string("f:") + (k < 6 ? tn[k] : gn[k - 6]);
+    bool found = false;
+    std::tie(maps[k], found) = mesh.template property_map<F, double>(name);
+    if (!found) throw Input_error(file + ": face property " + name.substr(2) + " missing: not a DAQM field file");
+  }
+  auto metric = mesh.template add_property_map<F, Eigen::Matrix3d>("f:metric", Eigen::Matrix3d::Zero()).first;
+  auto guidance = mesh.template add_property_map<F, Guidance_direction>("f:guidance").first;
+  const int idx[6][2] = {{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}};
+  for (F f : mesh.faces()) {
+    Eigen::Matrix3d g;
+    for (int k = 0; k < 6; ++k) g(idx[k][0], idx[k][1]) = g(idx[k][1], idx[k][0]) = maps[k][f];
+    metric[f] = g;
+    guidance[f] = Guidance_direction{Eigen::Vector3d(maps[6][f], maps[7][f], maps[8][f]), maps[9][f]};
+  }
+}
+
+/// Writes every pose of a set as DIR/0000.obj, DIR/0001.obj, ...; returns the paths.
+template <typename Point>
+std::vector<std::string> write_pose_set(const Pose_set<Point>& set, const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  std::vector<std::vector<std::size_t>> faces;
+  const auto& mesh = set.reference_mesh();
+  for (auto f : mesh.faces()) {
+    std::vector<std::size_t> t;
+    for (auto v : vertices_around_face(mesh.halfedge(f), mesh)) t.push_back(std::size_t(v));
+    faces.push_back(t);
+  }
+  std::vector<std::string> files;
+  for (std::size_t i = 0; i < set.number_of_poses(); ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "%04zu.obj", i);
+    const std::string file = (std::filesystem::path(dir) / name).string();
+    if (!CGAL::IO::write_polygon_soup(file, set.positions(i), faces, CGAL::parameters::stream_precision(17)))
+      throw Input_error("cannot write " + file);
+    files.push_back(file);
+  }
+  return files;
+}
+
+} // namespace Deformation_aware_quad_meshing
+} // namespace CGAL
+
+#endif

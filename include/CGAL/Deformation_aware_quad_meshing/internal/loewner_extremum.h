@@ -1,0 +1,139 @@
+// Copyright (c) 2026 DAQM contributors. Header-only, C++17.
+#ifndef CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTERNAL_LOEWNER_EXTREMUM_H
+#define CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTERNAL_LOEWNER_EXTREMUM_H
+
+#include <CGAL/Deformation_aware_quad_meshing/tangent_tensor.h>
+
+#include <array>
+#include <vector>
+
+namespace CGAL {
+namespace Deformation_aware_quad_meshing {
+namespace internal {
+
+/// Relative slack under which G >= g counts as satisfied.
+constexpr double loewner_tolerance = 1e-10;
+
+inline bool dominates(const Tangent_tensor& G, const Tangent_tensor& g, double tol = loewner_tolerance) {
+  return G.max_ratio(g) <= 1. + tol;
+}
+
+/// min det G s.t. G >= A, G >= B in closed form: with A = L L, L^-1 B L^-1 =
+/// Q D Q^T, the problem becomes G' >= I, G' >= D, solved by the diagonal
+/// G' = max(I, D) (reflection symmetry plus concavity of log det in G^-1).
+inline Tangent_tensor pair_upper_bound(const Tangent_tensor& A, const Tangent_tensor& B) {
+  const Eigen::Matrix2d L = A.sqrt().matrix(), Li = L.inverse();
+  const Tangent_tensor M(Eigen::Matrix2d(Li * B.matrix() * Li));
+  double dmin, dmax;
+  M.eigenvalues(dmin, dmax);
+  const Eigen::Vector2d q1 = M.major_eigenvector(), q2(-q1.y(), q1.x());
+  const Tangent_tensor Gp = Tangent_tensor::from_eigen(std::max(1., dmax), q1, std::max(1., dmin), q2);
+  return Tangent_tensor(Eigen::Matrix2d(L * Gp.matrix() * L));
+}
+
+/// Barrier method for max log det X s.t. X <= C_j (X = G^-1, C_j = g_j^-1),
+/// concave in X; damped Newton on the three entries of X for a decreasing
+/// barrier weight. Exact up to a relative 1e-13 for any number of constraints.
+inline Tangent_tensor barrier_upper_bound(const Tangent_tensor* g, std::size_t k) {
+  std::vector<Eigen::Matrix2d> C(k);
+  double scale = 0.;
+  for (std::size_t j = 0; j < k; ++j) { C[j] = g[j].inverse().matrix(); scale += C[j].trace(); }
+  scale /= 2. * double(k);
+  double lmin = 1e300;
+  for (auto& c : C) { c /= scale; lmin = std::min(lmin, Tangent_tensor(c).min_eigenvalue()); }
+  Eigen::Matrix2d X = 0.5 * lmin * Eigen::Matrix2d::Identity();
+  const Eigen::Matrix2d B[3] = {(Eigen::Matrix2d() << 1, 0, 0, 0).finished(), (Eigen::Matrix2d() << 0, 1, 1, 0).finished(),
+                                (Eigen::Matrix2d() << 0, 0, 0, 1).finished()};
+  auto positive = [](const Eigen::Matrix2d& m) { return m(0, 0) > 0. && m.determinant() > 0.; };
+  auto objective = [&](const Eigen::Matrix2d& x, double mu) {
+    double f = std::log(x.determinant());
+    for (const auto& c : C) f += mu * std::log((c - x).determinant());
+    return f;
+  };
+  for (double mu = 1.; mu > 1e-15; mu *= 0.05) {
+    for (int it = 0; it < 60; ++it) {
+      Eigen::Vector3d grad = Eigen::Vector3d::Zero();
+      Eigen::Matrix3d hess = Eigen::Matrix3d::Zero();
+      auto accumulate = [&](const Eigen::Matrix2d& M, double sign, double w) {
+        const Eigen::Matrix2d Mi = M.inverse();
+        Eigen::Matrix2d MB[3];
+        for (int a = 0; a < 3; ++a) { MB[a] = Mi * B[a]; grad[a] += sign * w * MB[a].trace(); }
+        for (int a = 0; a < 3; ++a)
+          for (int b = 0; b < 3; ++b) hess(a, b) -= w * (MB[a] * MB[b]).trace();
+      };
+      accumulate(X, 1., 1.);
+      for (const auto& c : C) accumulate(c - X, -1., mu);
+      const Eigen::Vector3d step = -hess.ldlt().solve(grad);
+      const double decrement = grad.dot(step);
+      if (!(decrement > 1e-22)) break;
+      const Eigen::Matrix2d D = (Eigen::Matrix2d() << step[0], step[1], step[1], step[2]).finished();
+      const double f0 = objective(X, mu);
+      double t = 1.;
+      for (; t > 1e-12; t *= 0.5) {
+        const Eigen::Matrix2d Y = X + t * D;
+        bool ok = positive(Y);
+        for (std::size_t j = 0; ok && j < k; ++j) ok = positive(C[j] - Y);
+        if (ok && objective(Y, mu) >= f0 + 0.25 * t * decrement) break;
+      }
+      if (t <= 1e-12) break;
+      X += t * D;
+    }
+  }
+  return Tangent_tensor(Eigen::Matrix2d(X.inverse() / scale));
+}
+
+/// The minimum-determinant G with G >= g_j for all j (Loewner order), i.e. the
+/// exact solution of problem (3). At most three constraints are active at the
+/// optimum; singletons and pairs are tried first in closed form.
+inline Tangent_tensor loewner_upper_bound(const Tangent_tensor* g, std::size_t k) {
+  auto feasible = [&](const Tangent_tensor& G) {
+    for (std::size_t j = 0; j < k; ++j)
+      if (!dominates(G, g[j], 1e-9)) return false;
+    return true;
+  };
+  for (std::size_t j = 0; j < k; ++j)
+    if (feasible(g[j])) return g[j];
+  bool found = false;
+  Tangent_tensor best;
+  for (std::size_t a = 0; a < k; ++a)
+    for (std::size_t b = a + 1; b < k; ++b) {
+      const Tangent_tensor G = pair_upper_bound(g[a], g[b]);
+      if (feasible(G) && (!found || G.determinant() < best.determinant())) { best = G; found = true; }
+    }
+  if (found) return best;
+  return barrier_upper_bound(g, k);
+}
+
+/// Streaming state of one face for the exact extremum: the current optimum and
+/// the constraints that support it (at most three), so memory does not grow
+/// with the number of poses.
+struct Loewner_support {
+  Tangent_tensor G;
+  std::array<Tangent_tensor, 3> support;
+  unsigned char size = 0;
+
+  /// Returns true when g was violated and G moved.
+  bool insert(const Tangent_tensor& g) {
+    if (size > 0 && dominates(G, g)) return false;
+    std::array<Tangent_tensor, 4> all;
+    for (unsigned char j = 0; j < size; ++j) all[j] = support[j];
+    all[size] = g;
+    const std::size_t k = size + 1;
+    G = loewner_upper_bound(all.data(), k);
+    // Keep the (at most three) tightest constraints: those with ratio ~ 1.
+    std::array<std::pair<double, std::size_t>, 4> ratio;
+    for (std::size_t j = 0; j < k; ++j) ratio[j] = {-G.max_ratio(all[j]), j};
+    std::sort(ratio.begin(), ratio.begin() + k);
+    size = 0;
+    for (std::size_t j = 0; j < k && size < 3; ++j)
+      if (-ratio[j].first > 1. - 1e-7) support[size++] = all[ratio[j].second];
+    if (size == 0) support[size++] = all[ratio[0].second];
+    return true;
+  }
+};
+
+} // namespace internal
+} // namespace Deformation_aware_quad_meshing
+} // namespace CGAL
+
+#endif

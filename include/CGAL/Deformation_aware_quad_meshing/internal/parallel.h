@@ -1,0 +1,56 @@
+// Copyright (c) 2026 DAQM contributors. Header-only, C++17.
+#ifndef CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTERNAL_PARALLEL_H
+#define CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTERNAL_PARALLEL_H
+
+#include <cstddef>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+#endif
+
+namespace CGAL {
+namespace Deformation_aware_quad_meshing {
+namespace internal {
+
+/// Calls body(begin, end) on disjoint chunks covering [0, n). Each index is
+/// handled by exactly one call and bodies write only per-index data, so the
+/// result never depends on the number of threads.
+template <typename Body>
+void parallel_chunks(std::size_t n, int threads, const Body& body, std::size_t grain = 2048) {
+#ifdef CGAL_LINKED_WITH_TBB
+  if (threads != 1 && n > grain) {
+    auto run = [&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
+                        [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
+    };
+    if (threads > 0) {
+      tbb::task_arena arena(threads);
+      arena.execute(run);
+    } else {
+      run();
+    }
+    return;
+  }
+#endif
+  (void)threads;
+  (void)grain;
+  body(std::size_t(0), n);
+}
+
+template <typename Body>
+void parallel_for_each_index(std::size_t n, int threads, const Body& body, std::size_t grain = 2048) {
+  parallel_chunks(
+      n, threads,
+      [&](std::size_t b, std::size_t e) {
+        for (std::size_t i = b; i < e; ++i) body(i);
+      },
+      grain);
+}
+
+} // namespace internal
+} // namespace Deformation_aware_quad_meshing
+} // namespace CGAL
+
+#endif

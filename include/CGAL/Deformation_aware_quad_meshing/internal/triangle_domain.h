@@ -1,0 +1,145 @@
+// Copyright (c) 2026 DAQM contributors. Header-only, C++17.
+#ifndef CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTERNAL_TRIANGLE_DOMAIN_H
+#define CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTERNAL_TRIANGLE_DOMAIN_H
+
+#include <CGAL/Deformation_aware_quad_meshing/tangent_tensor.h>
+#include <CGAL/Deformation_aware_quad_meshing/pose_set.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/properties.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace CGAL {
+namespace Deformation_aware_quad_meshing {
+namespace internal {
+
+/// Relative threshold below which a triangle counts as degenerate:
+/// 2*area < eps * |ab| * |ac|, i.e. its smallest angle at a is below eps radians.
+constexpr double degenerate_sine = 1e-10;
+
+template <typename P>
+inline Eigen::Vector3d to_eigen(const P& p) {
+  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+}
+
+/// Reference-pose data of a triangle mesh in flat arrays: the inner loops of the
+/// metric stage run on this, the public API translates descriptors at the ends.
+template <typename TriangleMesh>
+struct Triangle_domain {
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+
+  std::vector<vertex_descriptor> vertices;
+  std::vector<face_descriptor> faces;
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  std::vector<std::array<std::int64_t, 3>> face_neighbours;  // across edge k (opposite vertex k+2), -1 on boundary
+  std::vector<Eigen::Vector3d> reference_points;
+  std::vector<Tangent_frame> frames;      // reference face frames, e1 along edge ab
+  std::vector<Eigen::Matrix2d> edge_inverse;  // [b-a c-a]^{-1} in the face frame
+  std::vector<double> areas;
+  std::vector<char> degenerate;           // reference face degenerate
+  std::vector<Eigen::Vector3d> unit_normals;  // reference face normals (0 if degenerate)
+  std::vector<Eigen::Vector3d> vertex_normals;
+  double mesh_scale = 1.;                 // bounding-box diagonal of pose 0
+  std::size_t number_of_degenerate = 0;
+
+  std::size_t number_of_faces() const { return triangles.size(); }
+  std::size_t number_of_vertices() const { return vertices.size(); }
+
+  template <typename VertexPointMap>
+  Triangle_domain(const TriangleMesh& mesh, VertexPointMap vpm) {
+    auto vim = CGAL::get_initialized_vertex_index_map(mesh);
+    for (auto v : CGAL::vertices(mesh)) vertices.push_back(v);
+    std::vector<std::size_t> index_of(vertices.size());
+    reference_points.resize(vertices.size());
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+      reference_points[get(vim, vertices[i])] = to_eigen(get(vpm, vertices[i]));
+    }
+    for (const auto& p : reference_points) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+    mesh_scale = vertices.empty() ? 1. : std::max((hi - lo).norm(), 1e-300);
+
+    auto fim = CGAL::get_initialized_face_index_map(mesh);
+    faces.resize(CGAL::num_faces(mesh));
+    triangles.resize(faces.size());
+    for (auto f : CGAL::faces(mesh)) {
+      const std::size_t fi = get(fim, f);
+      faces[fi] = f;
+      auto h = CGAL::halfedge(f, mesh);
+      if (CGAL::next(CGAL::next(CGAL::next(h, mesh), mesh), mesh) != h)
+        throw Input_error("face " + std::to_string(fi) + " is not a triangle: the metric stage needs a triangle mesh");
+      for (int k = 0; k < 3; ++k, h = CGAL::next(h, mesh))
+        triangles[fi][k] = std::uint32_t(get(vim, CGAL::source(h, mesh)));
+    }
+    face_neighbours.resize(faces.size());
+    for (auto f : CGAL::faces(mesh)) {
+      const std::size_t fi = get(fim, f);
+      auto h = CGAL::halfedge(f, mesh);
+      for (int k = 0; k < 3; ++k, h = CGAL::next(h, mesh)) {
+        auto g = CGAL::face(CGAL::opposite(h, mesh), mesh);
+        face_neighbours[fi][k] = g == boost::graph_traits<TriangleMesh>::null_face() ? -1 : std::int64_t(get(fim, g));
+      }
+    }
+    build_frames();
+  }
+
+  /// Triangle edge vectors (b - a, c - a) in the given positions.
+  template <typename Positions>
+  void edges(const Positions& p, std::size_t f, Eigen::Vector3d& u, Eigen::Vector3d& w) const {
+    const auto& t = triangles[f];
+    u = p[t[1]] - p[t[0]];
+    w = p[t[2]] - p[t[0]];
+  }
+
+private:
+  void build_frames() {
+    const std::size_t nf = triangles.size();
+    frames.resize(nf);
+    edge_inverse.resize(nf);
+    areas.resize(nf);
+    degenerate.assign(nf, 0);
+    unit_normals.assign(nf, Eigen::Vector3d::Zero());
+    vertex_normals.assign(vertices.size(), Eigen::Vector3d::Zero());
+    for (std::size_t f = 0; f < nf; ++f) {
+      Eigen::Vector3d u, w;
+      edges(reference_points, f, u, w);
+      const Eigen::Vector3d c = u.cross(w);
+      areas[f] = 0.5 * c.norm();
+      if (!(c.norm() > degenerate_sine * u.norm() * w.norm()) || u.norm() == 0.) {
+        degenerate[f] = 1;
+        ++number_of_degenerate;
+        continue;
+      }
+      unit_normals[f] = c.normalized();
+      frames[f] = Tangent_frame::from_normal_and_tangent(unit_normals[f], u);
+      Eigen::Matrix2d E;
+      E << frames[f].local(u), frames[f].local(w);
+      edge_inverse[f] = E.inverse();
+      for (int k = 0; k < 3; ++k) vertex_normals[triangles[f][k]] += c;  // area weighted
+    }
+    for (std::size_t f = 0; f < nf; ++f) {
+      if (!degenerate[f]) continue;
+      // A degenerate face has no plane of its own: borrow the vertex normals so
+      // that its (unused) frame is still well defined for output.
+      Eigen::Vector3d n = Eigen::Vector3d::Zero();
+      for (int k = 0; k < 3; ++k) n += vertex_normals[triangles[f][k]];
+      if (n.squaredNorm() == 0.) n = Eigen::Vector3d::UnitZ();
+      Eigen::Vector3d u, w;
+      edges(reference_points, f, u, w);
+      frames[f] = Tangent_frame::from_normal_and_tangent(n, u.squaredNorm() > w.squaredNorm() ? u : w);
+    }
+    for (auto& n : vertex_normals)
+      n = n.squaredNorm() > 0. ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::UnitZ();
+  }
+};
+
+} // namespace internal
+} // namespace Deformation_aware_quad_meshing
+} // namespace CGAL
+
+#endif

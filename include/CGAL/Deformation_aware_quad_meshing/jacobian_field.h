@@ -1,0 +1,203 @@
+// Copyright (c) 2026 DAQM contributors. Header-only, C++17.
+#ifndef CGAL_DEFORMATION_AWARE_QUAD_MESHING_JACOBIAN_FIELD_H
+#define CGAL_DEFORMATION_AWARE_QUAD_MESHING_JACOBIAN_FIELD_H
+
+#include <CGAL/Deformation_aware_quad_meshing/internal/parallel.h>
+#include <CGAL/Deformation_aware_quad_meshing/internal/triangle_domain.h>
+#include <CGAL/Deformation_aware_quad_meshing/parameters.h>
+
+namespace CGAL {
+namespace Deformation_aware_quad_meshing {
+
+/// The tangent frame used at a vertex of normal n: e1 is the projection of
+/// the world axis least aligned with n, so the frame is a function of n alone.
+inline Tangent_frame vertex_tangent_frame(const Eigen::Vector3d& n) {
+  return Tangent_frame::from_normal_and_tangent(n, Tangent_frame::any_orthogonal(n));
+}
+
+/// \ingroup PkgDAQMRef
+/// What the metric stage makes of one face in one pose.
+enum class Face_pose_status : unsigned char {
+  valid,                 ///< contributes to the combined metric
+  degenerate_reference,  ///< zero-area in pose 0: no Jacobian; its metric is filled from neighbours
+  degenerate,            ///< zero-area in this pose: this pose's contribution is skipped
+  flipped                ///< folded over its neighbours in this pose (det J <= 0): contribution skipped
+};
+
+namespace internal {
+
+/// One pose's geometry in flat arrays, and the per-face Jacobian J_0i of
+/// section 4.2 between the reference face frame and the pose face frame.
+template <typename Domain>
+class Pose_geometry {
+public:
+  explicit Pose_geometry(const Domain& d) : m_d(d) {}
+
+  template <typename VertexPointMap>
+  void load(VertexPointMap vpm, int threads) {
+    m_points.resize(m_d.number_of_vertices());
+    for (std::size_t i = 0; i < m_d.vertices.size(); ++i) m_points[i] = to_eigen(get(vpm, m_d.vertices[i]));
+    load_normals(threads);
+  }
+  /// Positions indexed like `Domain::reference_points`.
+  void load_positions(std::vector<Eigen::Vector3d> points, int threads) {
+    m_points = std::move(points);
+    load_normals(threads);
+  }
+
+  const std::vector<Eigen::Vector3d>& points() const { return m_points; }
+  const Eigen::Vector3d& unit_normal(std::size_t f) const { return m_normals[f]; }
+
+  Face_pose_status status(std::size_t f) const {
+    if (m_d.degenerate[f]) return Face_pose_status::degenerate_reference;
+    if (m_normals[f].squaredNorm() == 0.) return Face_pose_status::degenerate;
+    // Folded: the face turned against its neighbourhood although it agreed with it in pose 0.
+    Eigen::Vector3d around_pose = Eigen::Vector3d::Zero(), around_ref = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3; ++k) {
+      const std::int64_t g = m_d.face_neighbours[f][k];
+      if (g < 0) continue;
+      around_pose += m_normals[g];
+      around_ref += m_d.unit_normals[g];
+    }
+    if (m_normals[f].dot(around_pose) < 0. && m_d.unit_normals[f].dot(around_ref) > 0.) return Face_pose_status::flipped;
+    return Face_pose_status::valid;
+  }
+
+  /// Pose face frame (e1 along edge ab) and J_0i, mapping reference-frame
+  /// tangent coordinates to pose-frame tangent coordinates.
+  void jacobian(std::size_t f, Tangent_frame& frame, Eigen::Matrix2d& J) const {
+    Eigen::Vector3d u, w;
+    m_d.edges(m_points, f, u, w);
+    frame = Tangent_frame::from_normal_and_tangent(m_normals[f], u);
+    Eigen::Matrix2d Q;
+    Q << frame.local(u), frame.local(w);
+    J = Q * m_d.edge_inverse[f];
+  }
+  /// Gram matrix of the pose edges pulled back: J^T J without any pose frame.
+  Tangent_tensor euclidean_pullback(std::size_t f) const {
+    Eigen::Vector3d u, w;
+    m_d.edges(m_points, f, u, w);
+    const Eigen::Matrix2d& Ei = m_d.edge_inverse[f];
+    const double a = u.dot(u), b = u.dot(w), c = w.dot(w);
+    // Ei^T [a b; b c] Ei
+    const double m00 = a * Ei(0, 0) + b * Ei(1, 0), m01 = a * Ei(0, 1) + b * Ei(1, 1);
+    const double m10 = b * Ei(0, 0) + c * Ei(1, 0), m11 = b * Ei(0, 1) + c * Ei(1, 1);
+    return {Ei(0, 0) * m00 + Ei(1, 0) * m10, Ei(0, 0) * m01 + Ei(1, 0) * m11, Ei(0, 1) * m01 + Ei(1, 1) * m11};
+  }
+
+private:
+  void load_normals(int threads) {
+    m_normals.resize(m_d.number_of_faces());
+    parallel_for_each_index(m_d.number_of_faces(), threads, [&](std::size_t f) {
+      Eigen::Vector3d u, w;
+      m_d.edges(m_points, f, u, w);
+      const Eigen::Vector3d c = u.cross(w);
+      const double s = c.norm();
+      m_normals[f] = (s > degenerate_sine * u.norm() * w.norm() && std::isfinite(s)) ? Eigen::Vector3d(c / s)
+                                                                                      : Eigen::Vector3d::Zero();
+    });
+  }
+
+  const Domain& m_d;
+  std::vector<Eigen::Vector3d> m_points;
+  std::vector<Eigen::Vector3d> m_normals;
+};
+
+} // namespace internal
+
+/// Counts of the face statuses of one pose.
+struct Pose_face_counts {
+  std::size_t valid = 0, degenerate_reference = 0, degenerate = 0, flipped = 0;
+  void add(Face_pose_status s) {
+    switch (s) {
+      case Face_pose_status::valid: ++valid; break;
+      case Face_pose_status::degenerate_reference: ++degenerate_reference; break;
+      case Face_pose_status::degenerate: ++degenerate; break;
+      case Face_pose_status::flipped: ++flipped; break;
+    }
+  }
+};
+
+/// \ingroup PkgDAQMRef
+/// Per-face Jacobians J_0i (section 4.2) of the map from the reference pose
+/// (the mesh's `vertex_point_map`) to the pose `pose_point_map`, as 2x2
+/// matrices between orthonormal face frames; the frames go to the optional
+/// maps. Faces that are not `valid` get a zero Jacobian.
+///
+/// Named parameters: `vertex_point_map`, `number_of_threads`.
+template <typename TriangleMesh, typename PosePointMap, typename FaceJacobianMap, typename FaceStatusMap,
+          typename NamedParameters = CGAL::parameters::Default_named_parameters>
+Pose_face_counts face_jacobians(const TriangleMesh& mesh, PosePointMap pose_point_map, FaceJacobianMap jacobian_map,
+                                FaceStatusMap status_map, const NamedParameters& np = CGAL::parameters::default_values()) {
+  auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                                get_const_property_map(CGAL::vertex_point, mesh));
+  const int threads = internal::choose(np, internal_np::number_of_threads_t{}, 0);
+  internal::Triangle_domain<TriangleMesh> domain(mesh, vpm);
+  internal::Pose_geometry<internal::Triangle_domain<TriangleMesh>> pose(domain);
+  pose.load(pose_point_map, threads);
+  Pose_face_counts counts;
+  for (std::size_t f = 0; f < domain.number_of_faces(); ++f) {
+    const Face_pose_status s = pose.status(f);
+    counts.add(s);
+    put(status_map, domain.faces[f], s);
+    Tangent_frame frame;
+    Eigen::Matrix2d J = Eigen::Matrix2d::Zero();
+    if (s == Face_pose_status::valid) pose.jacobian(f, frame, J);
+    put(jacobian_map, domain.faces[f], J);
+  }
+  return counts;
+}
+
+/// \ingroup PkgDAQMRef
+/// Per-vertex Jacobians (section 4.2): the Jacobians of the valid incident
+/// faces, each carried from its face planes to the vertex planes (rotation
+/// about n_t x n_v, in pose 0 and in the pose), averaged with area weights.
+/// The vertex frames are those of `vertex_tangent_frame()` on both sides.
+template <typename TriangleMesh, typename PosePointMap, typename VertexJacobianMap,
+          typename NamedParameters = CGAL::parameters::Default_named_parameters>
+void vertex_jacobians(const TriangleMesh& mesh, PosePointMap pose_point_map, VertexJacobianMap jacobian_map,
+                      const NamedParameters& np = CGAL::parameters::default_values()) {
+  auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                                get_const_property_map(CGAL::vertex_point, mesh));
+  const int threads = internal::choose(np, internal_np::number_of_threads_t{}, 0);
+  using Domain = internal::Triangle_domain<TriangleMesh>;
+  Domain domain(mesh, vpm);
+  internal::Pose_geometry<Domain> pose(domain);
+  pose.load(pose_point_map, threads);
+  const std::size_t nv = domain.number_of_vertices();
+  std::vector<Eigen::Matrix3d> sum(nv, Eigen::Matrix3d::Zero());
+  std::vector<Eigen::Vector3d> pose_vertex_normal(nv, Eigen::Vector3d::Zero());
+  std::vector<double> weight(nv, 0.);
+  for (std::size_t f = 0; f < domain.number_of_faces(); ++f)
+    if (pose.status(f) == Face_pose_status::valid)
+      for (int k = 0; k < 3; ++k) pose_vertex_normal[domain.triangles[f][k]] += domain.areas[f] * pose.unit_normal(f);
+  for (auto& n : pose_vertex_normal) if (n.squaredNorm() > 0.) n.normalize();
+  for (std::size_t f = 0; f < domain.number_of_faces(); ++f) {
+    if (pose.status(f) != Face_pose_status::valid) continue;
+    Tangent_frame pf;
+    Eigen::Matrix2d J;
+    pose.jacobian(f, pf, J);
+    const Eigen::Matrix3d Jw = pf.basis() * J * domain.frames[f].basis().transpose();
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t v = domain.triangles[f][k];
+      const Eigen::Matrix3d to_face0 = rotation_between_normals(domain.vertex_normals[v], domain.unit_normals[f]);
+      const Eigen::Matrix3d to_vertex_i = rotation_between_normals(pf.n, pose_vertex_normal[v]);
+      sum[v] += domain.areas[f] * to_vertex_i * Jw * to_face0;
+      weight[v] += domain.areas[f];
+    }
+  }
+  for (std::size_t v = 0; v < nv; ++v) {
+    Eigen::Matrix2d Jv = Eigen::Matrix2d::Zero();
+    if (weight[v] > 0.) {
+      const Tangent_frame f0 = vertex_tangent_frame(domain.vertex_normals[v]);
+      const Tangent_frame fi = vertex_tangent_frame(pose_vertex_normal[v]);
+      Jv = fi.basis().transpose() * (sum[v] / weight[v]) * f0.basis();
+    }
+    put(jacobian_map, domain.vertices[v], Jv);
+  }
+}
+
+} // namespace Deformation_aware_quad_meshing
+} // namespace CGAL
+
+#endif

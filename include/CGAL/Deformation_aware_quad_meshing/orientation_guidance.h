@@ -1,0 +1,98 @@
+// Copyright (c) 2026 DAQM contributors. Header-only, C++17.
+#ifndef CGAL_DEFORMATION_AWARE_QUAD_MESHING_ORIENTATION_GUIDANCE_H
+#define CGAL_DEFORMATION_AWARE_QUAD_MESHING_ORIENTATION_GUIDANCE_H
+
+#include <CGAL/Deformation_aware_quad_meshing/metric_policies.h>
+
+#include <complex>
+#include <vector>
+
+namespace CGAL {
+namespace Deformation_aware_quad_meshing {
+
+/// \ingroup PkgDAQMRef
+/// Guidance of one face on the reference pose: a unit world direction in the
+/// face plane (defined up to quarter turns) and its weight (0 = no preference).
+struct Guidance_direction {
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+  double weight = 0.;
+};
+
+/// \name Models of the `GuidanceField` concept: d_i of section 5 in the pose face frame.
+/// @{
+
+/// No orientation preference.
+struct No_guidance {
+  static constexpr bool requires_curvature = false;
+  static constexpr bool is_none = true;
+  Eigen::Vector2d operator()(const Face_pose_data&) const { return Eigen::Vector2d::Zero(); }
+};
+
+/// Minimum-curvature direction (the eigenvector of S of smaller |kappa|).
+/// Weight: the anisotropic curvedness (|kappa|_max - |kappa|_min) times the mesh
+/// scale, which vanishes at umbilics where no direction is preferred; with a
+/// positive `salient_threshold` it becomes the binary salient filter
+/// (1 where that quantity exceeds the threshold, 0 elsewhere).
+struct Curvature_guidance {
+  static constexpr bool requires_curvature = true;
+  static constexpr bool is_none = false;
+  double salient_threshold = 0.;
+  explicit Curvature_guidance(double threshold = 0.) : salient_threshold(threshold) {}
+  Eigen::Vector2d operator()(const Face_pose_data& d) const {
+    const Tangent_tensor a = d.shape_operator.absolute();
+    double lmin, lmax;
+    a.eigenvalues(lmin, lmax);
+    const Eigen::Vector2d major = a.major_eigenvector(), minor(-major.y(), major.x());
+    double w = (lmax - lmin) * d.mesh_scale;
+    if (salient_threshold > 0.) w = w > salient_threshold ? 1. : 0.;
+    return w * minor;
+  }
+};
+
+/// Principal stretch direction (Marcias et al. 2013): (sigma_0/sigma_1 - 1) s_0
+/// from the SVD of J_0i, s_0 the pose-side singular vector of sigma_0 >= sigma_1.
+struct Stretch_guidance {
+  static constexpr bool requires_curvature = false;
+  static constexpr bool is_none = false;
+  Eigen::Vector2d operator()(const Face_pose_data& d) const {
+    Eigen::JacobiSVD<Eigen::Matrix2d> svd(d.jacobian, Eigen::ComputeFullU);
+    const Eigen::Vector2d s = svd.singularValues();
+    if (!(s[1] > 0.)) return Eigen::Vector2d::Zero();
+    return (s[0] / s[1] - 1.) * svd.matrixU().col(0);
+  }
+};
+
+/// @}
+
+/// 4-RoSy averaging of section 5: each pulled-back d_0i = r e^{i theta} enters
+/// as the representation vector r e^{4 i theta}; the average is mapped back to
+/// the angle arg/4 with weight |average|, so conflicting directions attenuate.
+class Rosy_guidance_accumulator {
+public:
+  void begin(std::size_t faces) { m_sum.assign(faces, {0., 0.}); m_count.assign(faces, 0); }
+  /// d_0i in the reference face frame.
+  void add(std::size_t f, const Eigen::Vector2d& d) {
+    const std::complex<double> z(d.x(), d.y());
+    const std::complex<double> z2 = z * z;
+    const double r = std::abs(z);
+    // r e^{4 i theta} = z^4 / r^3
+    if (r > 0.) m_sum[f] += z2 * z2 / (r * r * r);
+    ++m_count[f];
+  }
+  /// Unit direction (in the reference face frame) and weight.
+  std::pair<Eigen::Vector2d, double> result(std::size_t f) const {
+    if (m_count[f] == 0) return {Eigen::Vector2d::UnitX(), 0.};
+    const std::complex<double> avg = m_sum[f] / double(m_count[f]);
+    const double theta = std::arg(avg) / 4.;
+    return {Eigen::Vector2d(std::cos(theta), std::sin(theta)), std::abs(avg)};
+  }
+
+private:
+  std::vector<std::complex<double>> m_sum;
+  std::vector<unsigned> m_count;
+};
+
+} // namespace Deformation_aware_quad_meshing
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,72 @@
+// Copyright (c) 2026 DAQM contributors. Header-only, C++17.
+#ifndef CGAL_DEFORMATION_AWARE_QUAD_MESHING_PARAMETERS_H
+#define CGAL_DEFORMATION_AWARE_QUAD_MESHING_PARAMETERS_H
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <functional>
+#include <string>
+
+namespace CGAL {
+namespace Deformation_aware_quad_meshing {
+
+/// Progress report: stage name, fraction done in [0,1].
+using Progress_callback = std::function<void(const std::string&, double)>;
+
+namespace internal_np {
+#define DAQM_PARAMETER_TAG(name) struct name##_t {};
+DAQM_PARAMETER_TAG(number_of_threads)
+DAQM_PARAMETER_TAG(metric_regularization)
+DAQM_PARAMETER_TAG(uniform_scale)
+DAQM_PARAMETER_TAG(jet_fitting_rings)
+DAQM_PARAMETER_TAG(conservative_scaling)
+DAQM_PARAMETER_TAG(blend_factor)
+DAQM_PARAMETER_TAG(max_verification_passes)
+DAQM_PARAMETER_TAG(progress_callback)
+DAQM_PARAMETER_TAG(guidance_salient_threshold)
+#undef DAQM_PARAMETER_TAG
+} // namespace internal_np
+
+/// The package's own named parameters. CGAL 5.5 gives chaining members only to
+/// its own tags, so each of ours is a free function taking an optional base
+/// pack: `number_of_threads(2, CGAL::parameters::verbose(true))`.
+namespace parameters {
+#define DAQM_PARAMETER_FUNCTION(name)                                                          \
+  template <typename T, typename Base = CGAL::parameters::Default_named_parameters>           \
+  CGAL::Named_function_parameters<T, internal_np::name##_t, Base> name(const T& value,         \
+                                                                       const Base& base = Base()) { \
+    return CGAL::Named_function_parameters<T, internal_np::name##_t, Base>(value, base);       \
+  }
+/// Number of worker threads (TBB); 0 = all cores. Results do not depend on it.
+DAQM_PARAMETER_FUNCTION(number_of_threads)
+/// epsilon of the curvature metrics, relative to the mesh scale (default 1).
+DAQM_PARAMETER_FUNCTION(metric_regularization)
+/// s of the uniform metric s*I (default 1).
+DAQM_PARAMETER_FUNCTION(uniform_scale)
+/// Rings of neighbours used by jet fitting (default 2).
+DAQM_PARAMETER_FUNCTION(jet_fitting_rings)
+/// Scale the approximate maximum by c = max_i lambda_max(G^-1 g_0i) (default false).
+DAQM_PARAMETER_FUNCTION(conservative_scaling)
+/// Weight of the maximum in the max/min blend (default 0.5).
+DAQM_PARAMETER_FUNCTION(blend_factor)
+/// Cap on re-streaming passes of the exact combiners (default 8).
+DAQM_PARAMETER_FUNCTION(max_verification_passes)
+/// A `Progress_callback`.
+DAQM_PARAMETER_FUNCTION(progress_callback)
+/// Anisotropy threshold of the binary salient curvature filter; <= 0: continuous weights (default 0).
+DAQM_PARAMETER_FUNCTION(guidance_salient_threshold)
+#undef DAQM_PARAMETER_FUNCTION
+} // namespace parameters
+
+namespace internal {
+template <typename NP, typename Tag, typename D>
+auto choose(const NP& np, Tag tag, const D& d) {
+  return CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, tag), d);
+}
+} // namespace internal
+
+} // namespace Deformation_aware_quad_meshing
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,223 @@
+// Copyright (c) 2026 DAQM contributors. Header-only, C++17.
+#ifndef CGAL_DEFORMATION_AWARE_QUAD_MESHING_POSE_SET_H
+#define CGAL_DEFORMATION_AWARE_QUAD_MESHING_POSE_SET_H
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Deformation_aware_quad_meshing {
+
+/// Thrown for every input problem; the message names the file, pose, face or vertex.
+struct Input_error : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// \ingroup PkgDAQMRef
+/// A reference triangle mesh (pose 0) and the vertex positions of every pose,
+/// all with the reference connectivity. Models the `PoseRange` concept: pose
+/// `i` is handed out as a vertex point map on the reference mesh.
+template <typename Point = CGAL::Epick::Point_3>
+class Pose_set {
+public:
+  using Point_3 = Point;
+  using Mesh = CGAL::Surface_mesh<Point>;
+  using vertex_descriptor = typename Mesh::Vertex_index;
+
+  /// Vertex point map of one pose (lvalue property map on the reference mesh).
+  struct Pose_point_map {
+    using key_type = vertex_descriptor;
+    using value_type = Point;
+    using reference = const Point&;
+    using category = boost::readable_property_map_tag;
+    const std::vector<Point>* points = nullptr;
+    friend reference get(const Pose_point_map& m, key_type v) { return (*m.points)[std::size_t(v)]; }
+  };
+
+  Pose_set() = default;
+  /// Takes the reference mesh; its own points are pose 0.
+  explicit Pose_set(Mesh reference, std::string reference_name = "pose 0")
+      : m_mesh(std::move(reference)) {
+    std::vector<Point> p0(m_mesh.number_of_vertices());
+    for (auto v : m_mesh.vertices()) p0[std::size_t(v)] = m_mesh.point(v);
+    m_positions.push_back(std::move(p0));
+    m_names.push_back(std::move(reference_name));
+  }
+
+  /// Appends a pose given by positions indexed like the reference vertices.
+  void add_pose(std::vector<Point> positions, std::string name) {
+    if (positions.size() != m_positions.front().size())
+      throw Input_error(name + ": " + std::to_string(positions.size()) + " vertices, the reference has " +
+                        std::to_string(m_positions.front().size()));
+    m_positions.push_back(std::move(positions));
+    m_names.push_back(std::move(name));
+  }
+
+  const Mesh& reference_mesh() const { return m_mesh; }
+  /// Mutable for adding property maps; changing its connectivity or points invalidates the set.
+  Mesh& reference_mesh() { return m_mesh; }
+  std::size_t number_of_poses() const { return m_positions.size(); }
+  const std::string& pose_name(std::size_t i) const { return m_names[i]; }
+  const std::vector<Point>& positions(std::size_t i) const { return m_positions[i]; }
+  Pose_point_map pose_point_map(std::size_t i) const { return Pose_point_map{&m_positions[i]}; }
+
+  /// PoseRange: calls f(vertex_point_map) for pose i.
+  template <typename F>
+  void visit_pose(std::size_t i, F&& f) const { f(pose_point_map(i)); }
+
+private:
+  Mesh m_mesh;
+  std::vector<std::vector<Point>> m_positions;
+  std::vector<std::string> m_names;
+};
+
+namespace internal {
+
+template <typename Point>
+struct Polygon_soup {
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> faces;
+};
+
+template <typename Point>
+Polygon_soup<Point> read_soup(const std::string& file, const std::string& what) {
+  Polygon_soup<Point> soup;
+  if (!std::filesystem::exists(file)) throw Input_error(what + " (" + file + "): file not found");
+  bool ok = false;
+  try {
+    ok = CGAL::IO::read_polygon_soup(file, soup.points, soup.faces);
+  } catch (const std::exception& e) {
+    throw Input_error(what + " (" + file + "): cannot be read: " + e.what());
+  }
+  if (!ok) throw Input_error(what + " (" + file + "): cannot be read as OFF, OBJ or PLY (unknown extension or malformed file)");
+  if (soup.faces.empty()) throw Input_error(what + " (" + file + "): contains no faces");
+  for (std::size_t v = 0; v < soup.points.size(); ++v) {
+    const Point& p = soup.points[v];
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
+      throw Input_error(what + " (" + file + "): vertex " + std::to_string(v) + " has a non-finite coordinate");
+  }
+  for (std::size_t f = 0; f < soup.faces.size(); ++f) {
+    const auto& face = soup.faces[f];
+    if (face.size() != 3)
+      throw Input_error(what + " (" + file + "): face " + std::to_string(f) + " has " + std::to_string(face.size()) +
+                        " vertices; only triangle meshes are accepted (triangulate it first, e.g. with "
+                        "CGAL::Polygon_mesh_processing::triangulate_faces)");
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (face[k] >= soup.points.size())
+        throw Input_error(what + " (" + file + "): face " + std::to_string(f) + " refers to vertex " +
+                          std::to_string(face[k]) + " but the file has " + std::to_string(soup.points.size()) + " vertices");
+      if (face[k] == face[(k + 1) % 3])
+        throw Input_error(what + " (" + file + "): face " + std::to_string(f) + " uses vertex " +
+                          std::to_string(face[k]) + " twice");
+    }
+  }
+  return soup;
+}
+
+inline bool has_mesh_extension(const std::filesystem::path& p) {
+  std::string e = p.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return e == ".off" || e == ".obj" || e == ".ply";
+}
+
+} // namespace internal
+
+/// Expands pose arguments: mesh files stay as they are, a folder becomes its
+/// mesh files sorted by name, a `.txt`/`.lst` file becomes the paths it lists
+/// (one per line, `#` comments, relative to the list's folder).
+inline std::vector<std::string> expand_pose_arguments(const std::vector<std::string>& args) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> out;
+  for (const std::string& a : args) {
+    const fs::path p(a);
+    if (fs::is_directory(p)) {
+      std::vector<std::string> files;
+      for (const auto& entry : fs::directory_iterator(p))
+        if (entry.is_regular_file() && internal::has_mesh_extension(entry.path())) files.push_back(entry.path().string());
+      std::sort(files.begin(), files.end());
+      if (files.empty()) throw Input_error("folder " + a + ": contains no .off, .obj or .ply file");
+      out.insert(out.end(), files.begin(), files.end());
+    } else if (p.extension() == ".txt" || p.extension() == ".lst") {
+      std::ifstream in(a);
+      if (!in) throw Input_error("pose list " + a + ": cannot be opened");
+      std::string line;
+      std::size_t before = out.size();
+      while (std::getline(in, line)) {
+        line.erase(0, line.find_first_not_of(" \t\r"));
+        line.erase(line.find_last_not_of(" \t\r") + 1);
+        if (line.empty() || line[0] == '#') continue;
+        fs::path q(line);
+        out.push_back((q.is_relative() ? p.parent_path() / q : q).string());
+      }
+      if (out.size() == before) throw Input_error("pose list " + a + ": lists no file");
+    } else {
+      out.push_back(a);
+    }
+  }
+  if (out.empty()) throw Input_error("no pose given");
+  return out;
+}
+
+/// \ingroup PkgDAQMRef
+/// Reads pose files (pose 0 first) into a `Pose_set` and validates them:
+/// readable, triangles only, finite coordinates, same vertex count and the
+/// identical face list in every pose, and a manifold reference. Throws
+/// `Input_error` naming the file, pose, face or vertex otherwise.
+template <typename Point = CGAL::Epick::Point_3>
+Pose_set<Point> read_pose_set(const std::vector<std::string>& pose_arguments) {
+  const std::vector<std::string> files = expand_pose_arguments(pose_arguments);
+  auto what = [&](std::size_t i) { return std::string(i == 0 ? "reference pose 0" : "pose " + std::to_string(i)); };
+  internal::Polygon_soup<Point> ref = internal::read_soup<Point>(files[0], what(0));
+
+  CGAL::Surface_mesh<Point> mesh;
+  for (const Point& p : ref.points) mesh.add_vertex(p);
+  for (std::size_t f = 0; f < ref.faces.size(); ++f) {
+    using V = typename CGAL::Surface_mesh<Point>::Vertex_index;
+    const auto& t = ref.faces[f];
+    if (mesh.add_face(V(t[0]), V(t[1]), V(t[2])) == CGAL::Surface_mesh<Point>::null_face()) {
+      std::ostringstream s;
+      s << what(0) << " (" << files[0] << "): face " << f << " (" << t[0] << ' ' << t[1] << ' ' << t[2]
+        << ") makes the mesh non-manifold or inconsistently oriented (an edge used by more than two faces, "
+           "twice in one direction, or a duplicated face); repair it first, e.g. with "
+           "CGAL::Polygon_mesh_processing::orient_polygon_soup";
+      throw Input_error(s.str());
+    }
+  }
+  Pose_set<Point> set(std::move(mesh), files[0]);
+  for (std::size_t i = 1; i < files.size(); ++i) {
+    internal::Polygon_soup<Point> soup = internal::read_soup<Point>(files[i], what(i));
+    const std::string where = what(i) + " (" + files[i] + ")";
+    if (soup.points.size() != ref.points.size())
+      throw Input_error(where + ": " + std::to_string(soup.points.size()) + " vertices, but the reference (" + files[0] +
+                        ") has " + std::to_string(ref.points.size()));
+    if (soup.faces.size() != ref.faces.size())
+      throw Input_error(where + ": " + std::to_string(soup.faces.size()) + " faces, but the reference (" + files[0] +
+                        ") has " + std::to_string(ref.faces.size()));
+    for (std::size_t f = 0; f < ref.faces.size(); ++f)
+      if (soup.faces[f] != ref.faces[f]) {
+        std::ostringstream s;
+        s << where << ": face " << f << " is (" << soup.faces[f][0] << ' ' << soup.faces[f][1] << ' ' << soup.faces[f][2]
+          << ") but in the reference it is (" << ref.faces[f][0] << ' ' << ref.faces[f][1] << ' ' << ref.faces[f][2]
+          << "): poses must share the reference's face list";
+        throw Input_error(s.str());
+      }
+    set.add_pose(std::move(soup.points), files[i]);
+  }
+  return set;
+}
+
+} // namespace Deformation_aware_quad_meshing
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,147 @@
+// Copyright (c) 2026 DAQM contributors. Header-only, C++17.
+#ifndef CGAL_DEFORMATION_AWARE_QUAD_MESHING_TANGENT_TENSOR_H
+#define CGAL_DEFORMATION_AWARE_QUAD_MESHING_TANGENT_TENSOR_H
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace CGAL {
+namespace Deformation_aware_quad_meshing {
+
+/// \ingroup PkgDAQMRef
+/// A symmetric 2x2 tensor expressed in the orthonormal tangent frame of one
+/// face (or vertex). Metrics g, shape operators S and their pullbacks are
+/// all stored in this form; the frame is kept separately (`Tangent_frame`).
+struct Tangent_tensor {
+  double xx = 0., xy = 0., yy = 0.;
+
+  Tangent_tensor() = default;
+  Tangent_tensor(double a, double b, double c) : xx(a), xy(b), yy(c) {}
+  explicit Tangent_tensor(const Eigen::Matrix2d& m)
+      : xx(m(0, 0)), xy(0.5 * (m(0, 1) + m(1, 0))), yy(m(1, 1)) {}
+
+  static Tangent_tensor identity(double s = 1.) { return {s, 0., s}; }
+  /// `lambda_a * a a^T + lambda_b * b b^T` for orthonormal `a`, `b`.
+  static Tangent_tensor from_eigen(double la, const Eigen::Vector2d& a, double lb,
+                                   const Eigen::Vector2d& b) {
+    return {la * a.x() * a.x() + lb * b.x() * b.x(), la * a.x() * a.y() + lb * b.x() * b.y(),
+            la * a.y() * a.y() + lb * b.y() * b.y()};
+  }
+
+  Eigen::Matrix2d matrix() const { return (Eigen::Matrix2d() << xx, xy, xy, yy).finished(); }
+  double trace() const { return xx + yy; }
+  double determinant() const { return xx * yy - xy * xy; }
+  /// g(u, v) = u^T g v
+  double operator()(const Eigen::Vector2d& u, const Eigen::Vector2d& v) const {
+    return u.x() * (xx * v.x() + xy * v.y()) + u.y() * (xy * v.x() + yy * v.y());
+  }
+  double operator()(const Eigen::Vector2d& u) const { return (*this)(u, u); }
+
+  Tangent_tensor operator+(const Tangent_tensor& o) const { return {xx + o.xx, xy + o.xy, yy + o.yy}; }
+  Tangent_tensor operator-(const Tangent_tensor& o) const { return {xx - o.xx, xy - o.xy, yy - o.yy}; }
+  Tangent_tensor operator*(double s) const { return {s * xx, s * xy, s * yy}; }
+  Tangent_tensor& operator+=(const Tangent_tensor& o) { xx += o.xx; xy += o.xy; yy += o.yy; return *this; }
+
+  bool is_finite() const { return std::isfinite(xx) && std::isfinite(xy) && std::isfinite(yy); }
+
+  /// Eigenvalues in increasing order, closed form for 2x2 symmetric matrices.
+  void eigenvalues(double& lmin, double& lmax) const {
+    const double m = 0.5 * (xx + yy), d = std::hypot(0.5 * (xx - yy), xy);
+    lmin = m - d;
+    lmax = m + d;
+  }
+  double min_eigenvalue() const { double a, b; eigenvalues(a, b); return a; }
+  double max_eigenvalue() const { double a, b; eigenvalues(a, b); return b; }
+  /// Unit eigenvector of the largest eigenvalue (any unit vector when isotropic).
+  Eigen::Vector2d major_eigenvector() const {
+    const double angle = 0.5 * std::atan2(2. * xy, xx - yy);
+    return {std::cos(angle), std::sin(angle)};
+  }
+  /// Applies f to both eigenvalues, keeps the eigenvectors.
+  template <typename F>
+  Tangent_tensor map_eigenvalues(F f) const {
+    double lmin, lmax;
+    eigenvalues(lmin, lmax);
+    const Eigen::Vector2d a = major_eigenvector(), b(-a.y(), a.x());
+    return from_eigen(f(lmax), a, f(lmin), b);
+  }
+  Tangent_tensor inverse() const {
+    const double d = determinant();
+    return {yy / d, -xy / d, xx / d};
+  }
+  Tangent_tensor sqrt() const { return map_eigenvalues([](double l) { return std::sqrt(std::max(l, 0.)); }); }
+  Tangent_tensor absolute() const { return map_eigenvalues([](double l) { return std::abs(l); }); }
+
+  /// Congruence A^T g A: the pullback of g by the linear map A.
+  Tangent_tensor pulled_back(const Eigen::Matrix2d& A) const {
+    return Tangent_tensor(Eigen::Matrix2d(A.transpose() * matrix() * A));
+  }
+  /// Largest generalized eigenvalue of (other, *this), i.e. max_v other(v,v) / this(v,v).
+  /// Equals lambda_max(this^{-1} other); `*this` must be positive definite.
+  double max_ratio(const Tangent_tensor& other) const {
+    // Solve det(other - l * this) = 0: a l^2 - b l + c = 0.
+    const double a = determinant(), c = other.determinant();
+    const double b = xx * other.yy + yy * other.xx - 2. * xy * other.xy;
+    const double disc = std::max(b * b - 4. * a * c, 0.);
+    return (b + std::sqrt(disc)) / (2. * a);
+  }
+  double min_ratio(const Tangent_tensor& other) const {
+    const double a = determinant(), c = other.determinant();
+    const double b = xx * other.yy + yy * other.xx - 2. * xy * other.xy;
+    const double disc = std::max(b * b - 4. * a * c, 0.);
+    return 2. * c / (b + std::sqrt(disc));
+  }
+};
+
+/// \ingroup PkgDAQMRef
+/// Orthonormal frame (e1, e2, n) of a tangent plane, in world coordinates.
+struct Tangent_frame {
+  Eigen::Vector3d e1 = Eigen::Vector3d::UnitX(), e2 = Eigen::Vector3d::UnitY(), n = Eigen::Vector3d::UnitZ();
+
+  /// Frame whose e1 follows `first` projected onto the plane of normal `normal`.
+  static Tangent_frame from_normal_and_tangent(const Eigen::Vector3d& normal, const Eigen::Vector3d& first) {
+    Tangent_frame f;
+    f.n = normal.normalized();
+    Eigen::Vector3d t = first - first.dot(f.n) * f.n;
+    if (t.squaredNorm() < 1e-24 * std::max(1., first.squaredNorm())) t = any_orthogonal(f.n);
+    f.e1 = t.normalized();
+    f.e2 = f.n.cross(f.e1);
+    return f;
+  }
+  static Eigen::Vector3d any_orthogonal(const Eigen::Vector3d& n) {
+    const Eigen::Vector3d a = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    return n.cross(a).normalized();
+  }
+
+  Eigen::Vector2d local(const Eigen::Vector3d& w) const { return {e1.dot(w), e2.dot(w)}; }
+  Eigen::Vector3d world(const Eigen::Vector2d& l) const { return l.x() * e1 + l.y() * e2; }
+  Eigen::Matrix<double, 3, 2> basis() const {
+    Eigen::Matrix<double, 3, 2> b;
+    b << e1, e2;
+    return b;
+  }
+  /// The tensor as a symmetric 3x3 world tensor acting on tangent vectors (zero along n).
+  Eigen::Matrix3d world(const Tangent_tensor& t) const {
+    const Eigen::Matrix<double, 3, 2> b = basis();
+    return b * t.matrix() * b.transpose();
+  }
+  /// Restriction of a world 3x3 tensor to this tangent plane.
+  Tangent_tensor local(const Eigen::Matrix3d& w) const {
+    const Eigen::Matrix<double, 3, 2> b = basis();
+    return Tangent_tensor(Eigen::Matrix2d(b.transpose() * w * b));
+  }
+};
+
+/// Rotation taking unit normal `from` to unit normal `to` about their common
+/// perpendicular (the discrete parallel transport between tangent planes).
+inline Eigen::Matrix3d rotation_between_normals(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+  const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(from, to);
+  return q.toRotationMatrix();
+}
+
+} // namespace Deformation_aware_quad_meshing
+} // namespace CGAL
+
+#endif
