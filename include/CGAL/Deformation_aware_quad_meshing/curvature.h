@@ -12,7 +12,7 @@ namespace Deformation_aware_quad_meshing {
 
 /// \ingroup PkgDAQMRef
 /// Principal curvatures at a vertex, signed with respect to `normal`
-/// (the area-weighted vertex normal of the pose): k_max >= k_min.
+/// (the mean of the incident unit face normals in the pose): k_max >= k_min.
 struct Principal_curvatures {
   double k_max = 0., k_min = 0.;
   Eigen::Vector3d d_max = Eigen::Vector3d::UnitX(), d_min = Eigen::Vector3d::UnitY(), normal = Eigen::Vector3d::UnitZ();
@@ -100,20 +100,6 @@ private:
   std::vector<std::uint32_t> m_neighbours;
 };
 
-/// Area-weighted vertex normals of one pose (valid faces only).
-template <typename Domain>
-std::vector<Eigen::Vector3d> pose_vertex_normals(const Domain& d, const Pose_geometry<Domain>& pose) {
-  std::vector<Eigen::Vector3d> n(d.number_of_vertices(), Eigen::Vector3d::Zero());
-  for (std::size_t f = 0; f < d.number_of_faces(); ++f) {
-    Eigen::Vector3d u, w;
-    d.edges(pose.points(), f, u, w);
-    const Eigen::Vector3d c = u.cross(w);
-    for (int k = 0; k < 3; ++k) n[d.triangles[f][k]] += c;
-  }
-  for (auto& v : n) v = v.squaredNorm() > 0. ? Eigen::Vector3d(v.normalized()) : Eigen::Vector3d::UnitZ();
-  return n;
-}
-
 /// Face shape operator in the face frame: the vertex shape operators averaged
 /// and restricted to the face's tangent plane.
 inline Tangent_tensor face_shape_operator(const std::vector<Principal_curvatures>& pc,
@@ -129,7 +115,7 @@ inline Tangent_tensor face_shape_operator(const std::vector<Principal_curvatures
 /// Principal curvatures and directions at every vertex by jet fitting
 /// (Cazals and Pouget 2003, through `CGAL::Monge_via_jet_fitting`, degree 2)
 /// on the `jet_fitting_rings`-ring (default 2, widened until at least ten
-/// points are fitted), signs relative to the area-weighted vertex normal.
+/// points are fitted), signs relative to the vertex normal (mean of the incident unit face normals).
 ///
 /// Named parameters: `vertex_point_map`, `jet_fitting_rings`, `number_of_threads`.
 template <typename TriangleMesh, typename VertexCurvatureMap,
@@ -145,7 +131,7 @@ void estimate_principal_curvatures(const TriangleMesh& mesh, VertexCurvatureMap 
   internal::Pose_geometry<Domain> pose(domain);
   pose.load(vpm, threads);
   std::vector<Principal_curvatures> pc;
-  internal::Jet_fitter(domain, rings).fit(pose.points(), internal::pose_vertex_normals(domain, pose), pc, threads);
+  internal::Jet_fitter(domain, rings).fit(pose.points(), pose.vertex_normals(), pc, threads);
   for (std::size_t v = 0; v < domain.number_of_vertices(); ++v) put(curvature_map, domain.vertices[v], pc[v]);
 }
 

@@ -134,7 +134,7 @@ Deformation_metric_report compute_deformation_metric(const TriangleMesh& mesh, c
       poses.visit_pose(i, [&](const auto& pose_vpm) { pose.load(pose_vpm, threads); });
       if (need_curvature) {
         const auto t0 = Clock::now();
-        fitter->fit(pose.points(), internal::pose_vertex_normals(domain, pose), curvatures, threads);
+        fitter->fit(pose.points(), pose.vertex_normals(), curvatures, threads);
         report.seconds_curvature += std::chrono::duration<double>(Clock::now() - t0).count();
       }
       std::atomic<std::size_t> counts[4] = {{0}, {0}, {0}, {0}};

@@ -48,18 +48,20 @@ public:
   const std::vector<Eigen::Vector3d>& points() const { return m_points; }
   const Eigen::Vector3d& unit_normal(std::size_t f) const { return m_normals[f]; }
 
+  /// Unit vertex normals of the pose: the mean of the incident faces' unit normals.
+  const std::vector<Eigen::Vector3d>& vertex_normals() const { return m_vertex_normals; }
+
+  /// Degenerate: zero area. Flipped: det J_0i <= 0 when the pose frame is
+  /// oriented by the smooth surface, i.e. the face normal opposes the sum of
+  /// its vertex normals, although it did not in pose 0. Each face carries its
+  /// own normal, so comparing with neighbouring faces alone would miss a
+  /// vertex pushed through its ring (all faces of the star fold together).
   Face_pose_status status(std::size_t f) const {
     if (m_d.degenerate[f]) return Face_pose_status::degenerate_reference;
     if (m_normals[f].squaredNorm() == 0.) return Face_pose_status::degenerate;
-    // Folded: the face turned against its neighbourhood although it agreed with it in pose 0.
-    Eigen::Vector3d around_pose = Eigen::Vector3d::Zero(), around_ref = Eigen::Vector3d::Zero();
-    for (int k = 0; k < 3; ++k) {
-      const std::int64_t g = m_d.face_neighbours[f][k];
-      if (g < 0) continue;
-      around_pose += m_normals[g];
-      around_ref += m_d.unit_normals[g];
-    }
-    if (m_normals[f].dot(around_pose) < 0. && m_d.unit_normals[f].dot(around_ref) > 0.) return Face_pose_status::flipped;
+    const auto& t = m_d.triangles[f];
+    const Eigen::Vector3d smooth = m_vertex_normals[t[0]] + m_vertex_normals[t[1]] + m_vertex_normals[t[2]];
+    if (!(m_normals[f].dot(smooth) > 0.) && m_d.orientable[f]) return Face_pose_status::flipped;
     return Face_pose_status::valid;
   }
 
@@ -91,16 +93,20 @@ private:
     parallel_for_each_index(m_d.number_of_faces(), threads, [&](std::size_t f) {
       Eigen::Vector3d u, w;
       m_d.edges(m_points, f, u, w);
-      const Eigen::Vector3d c = u.cross(w);
-      const double s = c.norm();
-      m_normals[f] = (s > degenerate_sine * u.norm() * w.norm() && std::isfinite(s)) ? Eigen::Vector3d(c / s)
-                                                                                      : Eigen::Vector3d::Zero();
+      m_normals[f] = face_unit_normal(u, w);
+    });
+    m_vertex_normals.resize(m_d.number_of_vertices());
+    parallel_for_each_index(m_d.number_of_vertices(), threads, [&](std::size_t v) {
+      Eigen::Vector3d n = Eigen::Vector3d::Zero();
+      for (std::size_t k = m_d.vertex_face_offsets[v]; k < m_d.vertex_face_offsets[v + 1]; ++k) n += m_normals[m_d.vertex_faces[k]];
+      const double s = n.norm();
+      m_vertex_normals[v] = s > 0. ? Eigen::Vector3d(n / s) : Eigen::Vector3d::Zero();
     });
   }
 
   const Domain& m_d;
   std::vector<Eigen::Vector3d> m_points;
-  std::vector<Eigen::Vector3d> m_normals;
+  std::vector<Eigen::Vector3d> m_normals, m_vertex_normals;
 };
 
 } // namespace internal
@@ -166,12 +172,8 @@ void vertex_jacobians(const TriangleMesh& mesh, PosePointMap pose_point_map, Ver
   pose.load(pose_point_map, threads);
   const std::size_t nv = domain.number_of_vertices();
   std::vector<Eigen::Matrix3d> sum(nv, Eigen::Matrix3d::Zero());
-  std::vector<Eigen::Vector3d> pose_vertex_normal(nv, Eigen::Vector3d::Zero());
+  const std::vector<Eigen::Vector3d>& pose_vertex_normal = pose.vertex_normals();
   std::vector<double> weight(nv, 0.);
-  for (std::size_t f = 0; f < domain.number_of_faces(); ++f)
-    if (pose.status(f) == Face_pose_status::valid)
-      for (int k = 0; k < 3; ++k) pose_vertex_normal[domain.triangles[f][k]] += domain.areas[f] * pose.unit_normal(f);
-  for (auto& n : pose_vertex_normal) if (n.squaredNorm() > 0.) n.normalize();
   for (std::size_t f = 0; f < domain.number_of_faces(); ++f) {
     if (pose.status(f) != Face_pose_status::valid) continue;
     Tangent_frame pf;
@@ -195,6 +197,21 @@ void vertex_jacobians(const TriangleMesh& mesh, PosePointMap pose_point_map, Ver
     }
     put(jacobian_map, domain.vertices[v], Jv);
   }
+}
+
+/// \ingroup PkgDAQMRef
+/// The orthonormal frame of every face of the reference pose in which the
+/// package expresses face tensors: n the unit normal, e1 along the face's
+/// first halfedge (from its source to its target). Degenerate faces get a
+/// frame from their vertex normals.
+template <typename TriangleMesh, typename FaceFrameMap,
+          typename NamedParameters = CGAL::parameters::Default_named_parameters>
+void reference_face_frames(const TriangleMesh& mesh, FaceFrameMap frame_map,
+                           const NamedParameters& np = CGAL::parameters::default_values()) {
+  auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                                get_const_property_map(CGAL::vertex_point, mesh));
+  const internal::Triangle_domain<TriangleMesh> domain(mesh, vpm);
+  for (std::size_t f = 0; f < domain.number_of_faces(); ++f) put(frame_map, domain.faces[f], domain.frames[f]);
 }
 
 } // namespace Deformation_aware_quad_meshing

@@ -60,6 +60,9 @@ public:
     if (positions.size() != m_positions.front().size())
       throw Input_error(name + ": " + std::to_string(positions.size()) + " vertices, the reference has " +
                         std::to_string(m_positions.front().size()));
+    for (std::size_t v = 0; v < positions.size(); ++v)
+      if (!std::isfinite(positions[v].x()) || !std::isfinite(positions[v].y()) || !std::isfinite(positions[v].z()))
+        throw Input_error(name + ": vertex " + std::to_string(v) + " has a non-finite coordinate");
     m_positions.push_back(std::move(positions));
     m_names.push_back(std::move(name));
   }
@@ -100,7 +103,18 @@ Polygon_soup<Point> read_soup(const std::string& file, const std::string& what) 
   } catch (const std::exception& e) {
     throw Input_error(what + " (" + file + "): cannot be read: " + e.what());
   }
-  if (!ok) throw Input_error(what + " (" + file + "): cannot be read as OFF, OBJ or PLY (unknown extension or malformed file)");
+  if (!ok) {
+    // The text readers stop at "nan" or "inf"; say so rather than "malformed".
+    std::ifstream in(file);
+    std::string line;
+    for (std::size_t n = 1; std::getline(in, line); ++n) {
+      std::string lower(line);
+      std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+      if (lower.find("nan") != std::string::npos || lower.find("inf") != std::string::npos)
+        throw Input_error(what + " (" + file + "): line " + std::to_string(n) + " has a non-finite coordinate: " + line);
+    }
+    throw Input_error(what + " (" + file + "): cannot be read as OFF, OBJ or PLY (unknown extension or malformed file)");
+  }
   if (soup.faces.empty()) throw Input_error(what + " (" + file + "): contains no faces");
   for (std::size_t v = 0; v < soup.points.size(); ++v) {
     const Point& p = soup.points[v];

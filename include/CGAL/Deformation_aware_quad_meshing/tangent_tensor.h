@@ -78,20 +78,29 @@ struct Tangent_tensor {
   Tangent_tensor pulled_back(const Eigen::Matrix2d& A) const {
     return Tangent_tensor(Eigen::Matrix2d(A.transpose() * matrix() * A));
   }
-  /// Largest generalized eigenvalue of (other, *this), i.e. max_v other(v,v) / this(v,v).
-  /// Equals lambda_max(this^{-1} other); `*this` must be positive definite.
+  /// Largest generalized eigenvalue of (other, *this), i.e. max_v other(v,v) / this(v,v)
+  /// = lambda_max(this^-1 other); `*this` must be positive definite. Computed on
+  /// L^-1 other L^-T (Cholesky this = L L^T) with hypot, which stays accurate when the
+  /// two tensors nearly coincide (the quadratic formula would lose half the digits there).
   double max_ratio(const Tangent_tensor& other) const {
-    // Solve det(other - l * this) = 0: a l^2 - b l + c = 0.
-    const double a = determinant(), c = other.determinant();
-    const double b = xx * other.yy + yy * other.xx - 2. * xy * other.xy;
-    const double disc = std::max(b * b - 4. * a * c, 0.);
-    return (b + std::sqrt(disc)) / (2. * a);
+    double lmin, lmax;
+    whitened(other).eigenvalues(lmin, lmax);
+    return lmax;
   }
   double min_ratio(const Tangent_tensor& other) const {
-    const double a = determinant(), c = other.determinant();
-    const double b = xx * other.yy + yy * other.xx - 2. * xy * other.xy;
-    const double disc = std::max(b * b - 4. * a * c, 0.);
-    return 2. * c / (b + std::sqrt(disc));
+    double lmin, lmax;
+    whitened(other).eigenvalues(lmin, lmax);
+    return lmin;
+  }
+  /// L^-1 other L^-T for the Cholesky factor L of *this.
+  Tangent_tensor whitened(const Tangent_tensor& o) const {
+    const double l11 = std::sqrt(xx), l21 = xy / l11, l22 = std::sqrt(determinant() / xx);
+    // L^-1 = [1/l11, 0; -l21/(l11 l22), 1/l22]
+    const double a = 1. / l11, c = -l21 / (l11 * l22), d = 1. / l22;
+    const double m11 = a * a * o.xx;
+    const double m12 = a * (c * o.xx + d * o.xy);
+    const double m22 = c * c * o.xx + 2. * c * d * o.xy + d * d * o.yy;
+    return {m11, m12, m22};
   }
 };
 
@@ -125,7 +134,8 @@ struct Tangent_frame {
   /// The tensor as a symmetric 3x3 world tensor acting on tangent vectors (zero along n).
   Eigen::Matrix3d world(const Tangent_tensor& t) const {
     const Eigen::Matrix<double, 3, 2> b = basis();
-    return b * t.matrix() * b.transpose();
+    const Eigen::Matrix3d w = b * t.matrix() * b.transpose();
+    return 0.5 * (w + w.transpose());  // exactly symmetric, as stored in field files
   }
   /// Restriction of a world 3x3 tensor to this tangent plane.
   Tangent_tensor local(const Eigen::Matrix3d& w) const {

@@ -11,8 +11,9 @@ namespace CGAL {
 namespace Deformation_aware_quad_meshing {
 namespace internal {
 
-/// Relative slack under which G >= g counts as satisfied.
-constexpr double loewner_tolerance = 1e-10;
+/// Relative violation under which G >= g counts as satisfied; it sits above
+/// the barrier solver's accuracy so that re-streaming passes terminate.
+constexpr double loewner_tolerance = 1e-9;
 
 inline bool dominates(const Tangent_tensor& G, const Tangent_tensor& g, double tol = loewner_tolerance) {
   return G.max_ratio(g) <= 1. + tol;
@@ -88,7 +89,7 @@ inline Tangent_tensor barrier_upper_bound(const Tangent_tensor* g, std::size_t k
 inline Tangent_tensor loewner_upper_bound(const Tangent_tensor* g, std::size_t k) {
   auto feasible = [&](const Tangent_tensor& G) {
     for (std::size_t j = 0; j < k; ++j)
-      if (!dominates(G, g[j], 1e-9)) return false;
+      if (!dominates(G, g[j], 1e-13)) return false;
     return true;
   };
   for (std::size_t j = 0; j < k; ++j)
@@ -115,10 +116,13 @@ struct Loewner_support {
   /// Returns true when g was violated and G moved.
   bool insert(const Tangent_tensor& g) {
     if (size > 0 && dominates(G, g)) return false;
+    // Candidates: the support and g, without constraints another one dominates
+    // (near-duplicates, common for rigidly moving parts, would crowd the support).
     std::array<Tangent_tensor, 4> all;
-    for (unsigned char j = 0; j < size; ++j) all[j] = support[j];
-    all[size] = g;
-    const std::size_t k = size + 1;
+    std::size_t k = 0;
+    for (unsigned char j = 0; j < size; ++j)
+      if (!dominates(g, support[j], 1e-12)) all[k++] = support[j];
+    all[k++] = g;
     G = loewner_upper_bound(all.data(), k);
     // Keep the (at most three) tightest constraints: those with ratio ~ 1.
     std::array<std::pair<double, std::size_t>, 4> ratio;
@@ -126,7 +130,7 @@ struct Loewner_support {
     std::sort(ratio.begin(), ratio.begin() + k);
     size = 0;
     for (std::size_t j = 0; j < k && size < 3; ++j)
-      if (-ratio[j].first > 1. - 1e-7) support[size++] = all[ratio[j].second];
+      if (-ratio[j].first > 1. - 1e-6) support[size++] = all[ratio[j].second];
     if (size == 0) support[size++] = all[ratio[0].second];
     return true;
   }

@@ -22,6 +22,13 @@ namespace internal {
 /// 2*area < eps * |ab| * |ac|, i.e. its smallest angle at a is below eps radians.
 constexpr double degenerate_sine = 1e-10;
 
+/// Unit normal of the triangle with edges u, w; zero when it is degenerate.
+inline Eigen::Vector3d face_unit_normal(const Eigen::Vector3d& u, const Eigen::Vector3d& w) {
+  const Eigen::Vector3d c = u.cross(w);
+  const double s = c.norm();
+  return (s > degenerate_sine * u.norm() * w.norm() && std::isfinite(s)) ? Eigen::Vector3d(c / s) : Eigen::Vector3d::Zero();
+}
+
 template <typename P>
 inline Eigen::Vector3d to_eigen(const P& p) {
   return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
@@ -43,8 +50,11 @@ struct Triangle_domain {
   std::vector<Eigen::Matrix2d> edge_inverse;  // [b-a c-a]^{-1} in the face frame
   std::vector<double> areas;
   std::vector<char> degenerate;           // reference face degenerate
+  std::vector<char> orientable;           // its normal agrees with its vertex normals in pose 0 (flip test applies)
   std::vector<Eigen::Vector3d> unit_normals;  // reference face normals (0 if degenerate)
   std::vector<Eigen::Vector3d> vertex_normals;
+  std::vector<std::size_t> vertex_face_offsets;  // CSR: faces incident to each vertex
+  std::vector<std::uint32_t> vertex_faces;
   double mesh_scale = 1.;                 // bounding-box diagonal of pose 0
   std::size_t number_of_degenerate = 0;
 
@@ -86,6 +96,14 @@ struct Triangle_domain {
       }
     }
     build_frames();
+    build_orientability();
+    vertex_face_offsets.assign(vertices.size() + 1, 0);
+    for (const auto& t : triangles) for (int k = 0; k < 3; ++k) ++vertex_face_offsets[t[k] + 1];
+    for (std::size_t v = 0; v < vertices.size(); ++v) vertex_face_offsets[v + 1] += vertex_face_offsets[v];
+    vertex_faces.resize(vertex_face_offsets.back());
+    std::vector<std::size_t> fill(vertex_face_offsets.begin(), vertex_face_offsets.end() - 1);
+    for (std::size_t f = 0; f < triangles.size(); ++f)
+      for (int k = 0; k < 3; ++k) vertex_faces[fill[triangles[f][k]]++] = std::uint32_t(f);
   }
 
   /// Triangle edge vectors (b - a, c - a) in the given positions.
@@ -120,7 +138,8 @@ private:
       Eigen::Matrix2d E;
       E << frames[f].local(u), frames[f].local(w);
       edge_inverse[f] = E.inverse();
-      for (int k = 0; k < 3; ++k) vertex_normals[triangles[f][k]] += c;  // area weighted
+      // Mean of unit normals, as for the poses (Pose_geometry), so both sides agree.
+      for (int k = 0; k < 3; ++k) vertex_normals[triangles[f][k]] += unit_normals[f];
     }
     for (std::size_t f = 0; f < nf; ++f) {
       if (!degenerate[f]) continue;
@@ -135,6 +154,21 @@ private:
     }
     for (auto& n : vertex_normals)
       n = n.squaredNorm() > 0. ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::UnitZ();
+  }
+
+  // The flip test of a pose compares face normals with the mean of the
+  // incident unit normals at the face's vertices; faces that fail it already in
+  // pose 0 (razor-thin features) are exempt.
+  void build_orientability() {
+    std::vector<Eigen::Vector3d> mean(vertices.size(), Eigen::Vector3d::Zero());
+    for (std::size_t f = 0; f < triangles.size(); ++f)
+      for (int k = 0; k < 3; ++k) mean[triangles[f][k]] += unit_normals[f];
+    orientable.assign(triangles.size(), 0);
+    for (std::size_t f = 0; f < triangles.size(); ++f) {
+      const auto& t = triangles[f];
+      const Eigen::Vector3d s = mean[t[0]].normalized() + mean[t[1]].normalized() + mean[t[2]].normalized();
+      orientable[f] = !degenerate[f] && unit_normals[f].dot(s) > 0.;
+    }
   }
 };
 

@@ -1,0 +1,2 @@
+add_executable(extremal_metric_example extremal_metric_example.cpp)
+target_link_libraries(extremal_metric_example PRIVATE Deformation_aware_quad_meshing)

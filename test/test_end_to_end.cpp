@@ -1,0 +1,93 @@
+// End to end on the shared pose sets (skipped when ../shared/data is absent).
+#include "test_meshes.h"
+
+using namespace daqm_test;
+
+namespace {
+
+/// Pulled-back Euclidean metrics g_0i = J^T J of every valid face, recomputed
+/// independently of the combiners, to check G >= g_0i.
+std::vector<std::vector<DAQM::Tangent_tensor>> pose_metrics(Poses& poses) {
+  Mesh& mesh = poses.reference_mesh();
+  auto J = mesh.add_property_map<Face, Eigen::Matrix2d>("f:e2e_J").first;
+  auto st = mesh.add_property_map<Face, DAQM::Face_pose_status>("f:e2e_st").first;
+  std::vector<std::vector<DAQM::Tangent_tensor>> g(mesh.number_of_faces());
+  for (std::size_t i = 0; i < poses.number_of_poses(); ++i) {
+    DAQM::face_jacobians(mesh, poses.pose_point_map(i), J, st);
+    for (Face f : mesh.faces())
+      if (st[f] == DAQM::Face_pose_status::valid)
+        g[std::size_t(f)].push_back(DAQM::Tangent_tensor(Eigen::Matrix2d(J[f].transpose() * J[f])));
+  }
+  return g;
+}
+
+class Shared_sets : public ::testing::TestWithParam<std::string> {};
+
+} // namespace
+
+TEST_P(Shared_sets, ExtremalMetricsDominateEveryPose) {
+  const std::string data = shared_data_dir();
+  if (data.empty()) GTEST_SKIP() << "../shared/data is absent";
+  Poses poses = DAQM::read_pose_set({data + "/" + GetParam()});
+  Mesh& mesh = poses.reference_mesh();
+  Face_maps maps(mesh);
+  const auto g = pose_metrics(poses);
+
+  std::map<std::string, double> complexity;
+  for (const std::string name : {"reference", "average", "max", "exact-max", "min"}) {
+    DAQM::Any_combiner c(name, /*conservative*/ false);
+    const auto r = DAQM::compute_deformation_metric(mesh, poses, DAQM::Euclidean_metric(), c, DAQM::Any_guidance("stretch"),
+                                                    maps.metric, maps.guidance);
+    EXPECT_EQ(r.poses, poses.number_of_poses());
+    complexity[name] = DAQM::metric_complexity(mesh, maps.metric);
+    double worst_violation = 0.;
+    for (Face f : mesh.faces()) {
+      const DAQM::Tangent_tensor G = maps.local(f);
+      ASSERT_TRUE(G.is_finite() && G.min_eigenvalue() > 0.) << name << " face " << std::size_t(f);
+      ASSERT_TRUE(std::isfinite(maps.guidance[f].weight));
+      if (name == "exact-max")
+        for (const auto& gi : g[std::size_t(f)]) worst_violation = std::max(worst_violation, G.max_ratio(gi) - 1.);
+      if (name == "min")
+        for (const auto& gi : g[std::size_t(f)]) worst_violation = std::max(worst_violation, gi.max_ratio(G) - 1.);
+    }
+    EXPECT_LT(worst_violation, 1e-8) << name;
+  }
+  EXPECT_GE(complexity["exact-max"], complexity["reference"]);
+  EXPECT_GE(complexity["max"] * 2., complexity["exact-max"]);  // c <= 2 per direction
+  EXPECT_LE(complexity["min"], complexity["reference"]);
+
+  // Curvature metric and guidance run on real data too.
+  DAQM::Exact_maximum_combiner exact;
+  DAQM::compute_deformation_metric(mesh, poses, DAQM::Shape_operator_metric(), exact, DAQM::Curvature_guidance(),
+                                   maps.metric, maps.guidance);
+  std::size_t guided = 0;
+  for (Face f : mesh.faces()) {
+    ASSERT_TRUE(maps.metric[f].allFinite());
+    guided += maps.guidance[f].weight > 0.;
+  }
+  EXPECT_GT(guided, mesh.number_of_faces() / 2);
+}
+
+INSTANTIATE_TEST_SUITE_P(Data, Shared_sets, ::testing::Values("cube", "cylinder"));
+
+TEST(FieldFile, RoundTripsMetricAndGuidance) {
+  Poses poses = DAQM::make_arm_poses(3);
+  Mesh& mesh = poses.reference_mesh();
+  Face_maps maps(mesh);
+  DAQM::Exact_maximum_combiner c;
+  DAQM::compute_deformation_metric(mesh, poses, DAQM::Euclidean_metric(), c, DAQM::Stretch_guidance(), maps.metric, maps.guidance);
+  const std::string file = (std::filesystem::temp_directory_path() / "daqm_fields_roundtrip.ply").string();
+  DAQM::write_field_ply(file, mesh, maps.metric, maps.guidance);
+  Mesh back;
+  DAQM::read_field_ply(file, back);
+  ASSERT_EQ(back.number_of_faces(), mesh.number_of_faces());
+  auto metric = back.property_map<Face, Eigen::Matrix3d>("f:metric").first;
+  auto guidance = back.property_map<Face, DAQM::Guidance_direction>("f:guidance").first;
+  for (Face f : mesh.faces()) {
+    EXPECT_EQ(metric[f], maps.metric[f]) << "face " << std::size_t(f);
+    EXPECT_EQ(guidance[f].weight, maps.guidance[f].weight);
+    // Tangent tensor: zero along the normal.
+    EXPECT_LT((metric[f] * maps.frame[f].n).norm(), 1e-12 * metric[f].norm());
+  }
+  std::filesystem::remove(file);
+}

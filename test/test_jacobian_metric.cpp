@@ -1,0 +1,212 @@
+// Jacobian field, pullback, curvature and metric policies on analytic cases.
+#include "test_meshes.h"
+
+using namespace daqm_test;
+
+namespace {
+
+Eigen::Matrix3d test_affine() {
+  Eigen::Matrix3d A;
+  A << 1.7, 0.3, -0.2, 0.1, 0.6, 0.4, -0.3, 0.2, 1.2;
+  return A;
+}
+
+} // namespace
+
+TEST(JacobianField, AffinePoseGivesRestrictedGramMatrix) {
+  Mesh mesh = make_sphere(1.3, 2);
+  const Eigen::Matrix3d A = test_affine();
+  const std::vector<Point> pose = deformed(mesh, [&](const Eigen::Vector3d& x) { return A * x; });
+  Poses poses(mesh);
+  poses.add_pose(pose, "affine");
+  auto J = mesh.add_property_map<Face, Eigen::Matrix2d>("f:J").first;
+  auto status = mesh.add_property_map<Face, DAQM::Face_pose_status>("f:s").first;
+  const DAQM::Pose_face_counts counts = DAQM::face_jacobians(mesh, poses.pose_point_map(1), J, status);
+  EXPECT_EQ(counts.valid, mesh.number_of_faces());
+  Face_maps maps(mesh);
+  for (Face f : mesh.faces()) {
+    const Eigen::Matrix<double, 3, 2> F = maps.frame[f].basis();
+    const Eigen::Matrix2d expected = F.transpose() * A.transpose() * A * F;
+    const Eigen::Matrix2d got = J[f].transpose() * J[f];
+    EXPECT_LT((got - expected).norm(), 1e-12 * expected.norm()) << "face " << std::size_t(f);
+  }
+  // Through the whole driver: average of g_00 = I and g_01 = A^T A (restricted), in world coordinates.
+  DAQM::Average_combiner average;
+  DAQM::compute_deformation_metric(mesh, poses, DAQM::Euclidean_metric(), average, DAQM::No_guidance(), maps.metric,
+                                   maps.guidance);
+  for (Face f : mesh.faces()) {
+    const Eigen::Vector3d n = maps.frame[f].n;
+    const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - n * n.transpose();
+    const Eigen::Matrix3d expected = 0.5 * (P + P * A.transpose() * A * P);
+    EXPECT_LT((maps.metric[f] - expected).norm(), 1e-12 * expected.norm());
+  }
+}
+
+TEST(JacobianField, VertexJacobiansOfAnAffinePlaneMap) {
+  Mesh mesh = make_plane(6);
+  Eigen::Matrix3d A;
+  A << 2.0, 0.5, 0., -0.3, 1.1, 0., 0., 0., 1.;  // keeps the plane z = 0: vertex planes are face planes
+  const std::vector<Point> pose = deformed(mesh, [&](const Eigen::Vector3d& x) { return A * x; });
+  Poses poses(mesh);
+  poses.add_pose(pose, "affine");
+  auto Jv = mesh.add_property_map<Vertex, Eigen::Matrix2d>("v:J").first;
+  DAQM::vertex_jacobians(mesh, poses.pose_point_map(1), Jv);
+  for (Vertex v : mesh.vertices()) {
+    const DAQM::Tangent_frame fr = DAQM::vertex_tangent_frame(Eigen::Vector3d::UnitZ());
+    const Eigen::Matrix2d expected = fr.basis().transpose() * A.transpose() * A * fr.basis();
+    EXPECT_LT((Jv[v].transpose() * Jv[v] - expected).norm(), 1e-12 * expected.norm());
+    EXPECT_NEAR(Jv[v].determinant(), A.determinant(), 1e-12);
+  }
+}
+
+TEST(JacobianField, VertexJacobiansRotateTangentPlanesOnCurvedMeshes) {
+  // A uniform scaling by 2 of a sphere: every vertex Jacobian is 2 R with R a rotation.
+  Mesh mesh = make_sphere(1., 2);
+  Poses poses(mesh);
+  poses.add_pose(deformed(mesh, [](const Eigen::Vector3d& x) { return 2. * x; }), "scaled");
+  auto Jv = mesh.add_property_map<Vertex, Eigen::Matrix2d>("v:J").first;
+  DAQM::vertex_jacobians(mesh, poses.pose_point_map(1), Jv);
+  for (Vertex v : mesh.vertices()) {
+    const Eigen::Matrix2d JtJ = Jv[v].transpose() * Jv[v];
+    EXPECT_LT((JtJ - 4. * Eigen::Matrix2d::Identity()).norm(), 1e-9);
+  }
+}
+
+TEST(MetricField, RigidMotionPosesGiveTheReferenceMetricForEveryCombiner) {
+  Mesh mesh = make_sphere(1., 3);
+  Poses poses(mesh);
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  poses.add_pose(deformed(mesh, [&](const Eigen::Vector3d& x) { return R * x + Eigen::Vector3d(3, -1, 2); }), "rigid1");
+  poses.add_pose(deformed(mesh, [&](const Eigen::Vector3d& x) { return R.transpose() * x; }), "rigid2");
+  Face_maps maps(mesh);
+  auto run = [&](auto metric, auto combiner) {
+    DAQM::compute_deformation_metric(mesh, poses, metric, combiner, DAQM::No_guidance(), maps.metric, maps.guidance);
+    std::vector<DAQM::Tangent_tensor> out;
+    for (Face f : mesh.faces()) out.push_back(maps.local(f));
+    return out;
+  };
+  for (const double tol : {1e-10, 1e-6}) {
+    const bool shape = tol > 1e-8;  // jet fitting is rotation invariant only up to rounding in its PCA
+    auto ref = shape ? run(DAQM::Shape_operator_metric(), DAQM::Reference_combiner())
+                     : run(DAQM::Euclidean_metric(), DAQM::Reference_combiner());
+    for (const std::string name : {"average", "max", "exact-max", "min", "blend"}) {
+      auto got = shape ? run(DAQM::Shape_operator_metric(), DAQM::Any_combiner(name))
+                       : run(DAQM::Euclidean_metric(), DAQM::Any_combiner(name));
+      double worst = 0.;
+      for (std::size_t f = 0; f < got.size(); ++f)
+        worst = std::max(worst, (got[f].matrix() - ref[f].matrix()).norm() / ref[f].matrix().norm());
+      EXPECT_LT(worst, tol) << name << (shape ? " shape metric" : " euclidean metric");
+    }
+  }
+}
+
+TEST(Curvature, SphereOfRadiusR) {
+  const double R = 2.5;
+  Mesh mesh = make_sphere(R, 5);
+  auto pc = mesh.add_property_map<Vertex, DAQM::Principal_curvatures>("v:pc").first;
+  DAQM::estimate_principal_curvatures(mesh, pc);
+  double worst = 0.;
+  for (Vertex v : mesh.vertices()) {
+    worst = std::max(worst, std::abs(std::abs(pc[v].k_max) * R - 1.));
+    worst = std::max(worst, std::abs(std::abs(pc[v].k_min) * R - 1.));
+    // Signed with respect to the outward vertex normal: the sphere bends away from it.
+    EXPECT_LT(pc[v].k_max, 0.);
+  }
+  EXPECT_LT(worst, 0.02);
+}
+
+TEST(Curvature, CylinderAxisAndCircumference) {
+  const double R = 0.8;
+  const int around = 64, along = 40;
+  Mesh mesh = make_cylinder(R, 4., around, along);
+  auto pc = mesh.add_property_map<Vertex, DAQM::Principal_curvatures>("v:pc").first;
+  DAQM::estimate_principal_curvatures(mesh, pc);
+  std::size_t checked = 0;
+  for (Vertex v : mesh.vertices()) {
+    const int ring = int(std::size_t(v) / around);
+    if (ring < 3 || ring > along - 3) continue;  // away from the boundary
+    const DAQM::Principal_curvatures& c = pc[v];
+    const bool max_is_circle = std::abs(c.k_max) > std::abs(c.k_min);
+    const double k_circle = max_is_circle ? c.k_max : c.k_min, k_axis = max_is_circle ? c.k_min : c.k_max;
+    const Eigen::Vector3d d_circle = max_is_circle ? c.d_max : c.d_min, d_axis = max_is_circle ? c.d_min : c.d_max;
+    EXPECT_NEAR(std::abs(k_circle) * R, 1., 0.02);
+    EXPECT_LT(std::abs(k_axis) * R, 0.02);
+    EXPECT_GT(std::abs(d_axis.z()), 0.999);
+    EXPECT_LT(std::abs(d_circle.z()), 0.02);
+    ++checked;
+  }
+  EXPECT_GT(checked, 1000u);
+}
+
+TEST(MetricPolicies, ShapeOperatorMetricsOnACylinder) {
+  const double R = 0.5;
+  Mesh mesh = make_cylinder(R, 3., 64, 48);
+  Poses poses(mesh);
+  Face_maps maps(mesh);
+  DAQM::Reference_combiner ref;
+  const double eps_rel = 0.1;
+  DAQM::compute_deformation_metric(mesh, poses, DAQM::Shape_operator_metric(eps_rel), ref, DAQM::Curvature_guidance(),
+                                   maps.metric, maps.guidance);
+  const double L = std::sqrt(9. + 8. * R * R);  // bounding-box diagonal
+  for (Face f : mesh.faces()) {
+    const Eigen::Vector3d c = daqm_test::eig(CGAL::centroid(mesh.point(mesh.source(mesh.halfedge(f))),
+                                                            mesh.point(mesh.target(mesh.halfedge(f))),
+                                                            mesh.point(mesh.target(mesh.next(mesh.halfedge(f))))));
+    if (c.z() < 0.4 || c.z() > 2.6) continue;
+    const Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d around = axis.cross(maps.frame[f].n).normalized();
+    EXPECT_NEAR(around.dot(maps.metric[f] * around), 1. / R + eps_rel / L, 0.03 / R);
+    EXPECT_NEAR(axis.dot(maps.metric[f] * axis), eps_rel / L, 0.02 / R);
+    // Curvature guidance: the axis (minimum curvature), with weight (1/R) L.
+    EXPECT_GT(std::abs(maps.guidance[f].direction.dot(axis)), 0.99);
+    EXPECT_NEAR(maps.guidance[f].weight, L / R, 0.03 * L / R);
+  }
+  DAQM::compute_deformation_metric(mesh, poses, DAQM::Shape_operator_squared_metric(eps_rel), ref, DAQM::No_guidance(),
+                                   maps.metric, maps.guidance);
+  Face f = *std::next(mesh.faces().begin(), 3000);
+  const Eigen::Vector3d around = Eigen::Vector3d::UnitZ().cross(maps.frame[f].n).normalized();
+  EXPECT_NEAR(around.dot(maps.metric[f] * around), 1. / (R * R), 0.05 / (R * R));
+}
+
+TEST(MetricPolicies, UniformAndUserTensorMetrics) {
+  Mesh mesh = make_plane(4);
+  Poses poses(mesh);
+  poses.add_pose(deformed(mesh, [](const Eigen::Vector3d& x) { return Eigen::Vector3d(3. * x.x(), x.y(), 0.); }), "stretch");
+  Face_maps maps(mesh);
+  DAQM::Average_combiner avg;
+  DAQM::compute_deformation_metric(mesh, poses, DAQM::Uniform_metric(2.), avg, DAQM::No_guidance(), maps.metric, maps.guidance);
+  for (Face f : mesh.faces()) EXPECT_NEAR(maps.metric[f](0, 0), 0.5 * (2. + 2. * 9.), 1e-12);
+  // A user tensor diag(1, 4, 0) in every pose: pulled back through the x-stretch, then maximised.
+  const auto user = DAQM::make_tensor_map_metric([](std::size_t, std::size_t) {
+    return Eigen::Matrix3d(Eigen::Vector3d(1., 4., 0.).asDiagonal());
+  });
+  DAQM::Exact_maximum_combiner mx;
+  DAQM::compute_deformation_metric(mesh, poses, user, mx, DAQM::No_guidance(), maps.metric, maps.guidance);
+  for (Face f : mesh.faces()) {
+    EXPECT_NEAR(maps.metric[f](0, 0), 9., 1e-9);
+    EXPECT_NEAR(maps.metric[f](1, 1), 4., 1e-9);
+  }
+}
+
+TEST(Guidance, StretchGuidanceFollowsThePrincipalStretch) {
+  Mesh mesh = make_plane(4);
+  Poses poses(mesh);
+  const double c = std::cos(0.4), s = std::sin(0.4);
+  // Stretch by 2 along (c, s).
+  poses.add_pose(deformed(mesh, [&](const Eigen::Vector3d& x) {
+    const Eigen::Vector2d d(c, s);
+    const Eigen::Vector2d p(x.x(), x.y());
+    const Eigen::Vector2d q = p + d * d.dot(p);
+    return Eigen::Vector3d(q.x(), q.y(), 0.);
+  }), "stretch");
+  Face_maps maps(mesh);
+  DAQM::Average_combiner avg;
+  DAQM::compute_deformation_metric(mesh, poses, DAQM::Euclidean_metric(), avg, DAQM::Stretch_guidance(), maps.metric, maps.guidance);
+  for (Face f : mesh.faces()) {
+    const Eigen::Vector3d d = maps.guidance[f].direction;
+    // Pose 0 contributes nothing (no stretch); pose 1: (2/1 - 1) s0 pulled back by J^-1 has length 1/2.
+    const double angle = std::atan2(d.y(), d.x()) - 0.4;
+    EXPECT_NEAR(std::cos(4. * angle), 1., 1e-9);
+    EXPECT_NEAR(maps.guidance[f].weight, 0.5 * 0.5, 1e-9);
+  }
+}

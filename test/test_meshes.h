@@ -1,0 +1,140 @@
+// Analytic meshes and pose ranges shared by the tests.
+#ifndef DAQM_TEST_MESHES_H
+#define DAQM_TEST_MESHES_H
+
+#include <CGAL/deformation_aware_quad_meshing.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <random>
+
+namespace DAQM = CGAL::Deformation_aware_quad_meshing;
+using Point = CGAL::Epick::Point_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+using Face = Mesh::Face_index;
+using Vertex = Mesh::Vertex_index;
+using Poses = DAQM::Pose_set<Point>;
+
+namespace daqm_test {
+
+inline Eigen::Vector3d eig(const Point& p) { return {p.x(), p.y(), p.z()}; }
+inline Point pt(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
+
+/// Grid of the unit square [0,1]^2 (z = 0), n x n cells, two triangles each.
+inline Mesh make_plane(int n, double size = 1.) {
+  Mesh m;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) m.add_vertex(Point(size * i / n, size * j / n, 0.));
+  auto v = [&](int i, int j) { return Vertex(std::uint32_t(j * (n + 1) + i)); };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      m.add_face(v(i, j), v(i + 1, j), v(i + 1, j + 1));
+      m.add_face(v(i, j), v(i + 1, j + 1), v(i, j + 1));
+    }
+  return m;
+}
+
+/// Icosphere of radius r after `levels` 1-to-4 subdivisions, vertices projected.
+inline Mesh make_sphere(double r, int levels) {
+  const double t = (1. + std::sqrt(5.)) / 2.;
+  std::vector<Eigen::Vector3d> p = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                                    {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<std::array<std::size_t, 3>> f = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11},
+                                               {1, 5, 9}, {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                               {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8}, {3, 8, 9},
+                                               {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  for (auto& q : p) q.normalize();
+  for (int l = 0; l < levels; ++l) {
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> mid;
+    auto m = [&](std::size_t a, std::size_t b) {
+      auto key = std::minmax(a, b);
+      auto it = mid.find(key);
+      if (it != mid.end()) return it->second;
+      p.push_back((p[a] + p[b]).normalized());
+      return mid[key] = p.size() - 1;
+    };
+    std::vector<std::array<std::size_t, 3>> g;
+    for (auto& tri : f) {
+      const std::size_t a = m(tri[0], tri[1]), b = m(tri[1], tri[2]), c = m(tri[2], tri[0]);
+      g.push_back({tri[0], a, c});
+      g.push_back({tri[1], b, a});
+      g.push_back({tri[2], c, b});
+      g.push_back({a, b, c});
+    }
+    f.swap(g);
+  }
+  Mesh mesh;
+  for (auto& q : p) mesh.add_vertex(pt(r * q));
+  for (auto& tri : f) mesh.add_face(Vertex(std::uint32_t(tri[0])), Vertex(std::uint32_t(tri[1])), Vertex(std::uint32_t(tri[2])));
+  return mesh;
+}
+
+/// Open cylinder of radius r around the z axis, z in [0, h].
+inline Mesh make_cylinder(double r, double h, int around, int along) {
+  Mesh m;
+  const double pi = 3.14159265358979323846;
+  for (int j = 0; j <= along; ++j)
+    for (int i = 0; i < around; ++i) {
+      const double a = 2. * pi * i / around;
+      m.add_vertex(Point(r * std::cos(a), r * std::sin(a), h * j / along));
+    }
+  auto v = [&](int i, int j) { return Vertex(std::uint32_t(j * around + (i % around))); };
+  for (int j = 0; j < along; ++j)
+    for (int i = 0; i < around; ++i) {
+      m.add_face(v(i, j), v(i + 1, j), v(i + 1, j + 1));
+      m.add_face(v(i, j), v(i + 1, j + 1), v(i, j + 1));
+    }
+  return m;
+}
+
+/// The pose x -> f(x) of every vertex of the mesh.
+inline std::vector<Point> deformed(const Mesh& m, const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& f) {
+  std::vector<Point> p(m.number_of_vertices());
+  for (auto v : m.vertices()) p[std::size_t(v)] = pt(f(eig(m.point(v))));
+  return p;
+}
+
+/// Random symmetric positive definite tangent tensor with eigenvalues in [e^-s, e^s].
+inline DAQM::Tangent_tensor random_metric(std::mt19937& rng, double s = 2.) {
+  std::uniform_real_distribution<double> u(-s, s), a(0., 3.14159265358979323846);
+  const double th = a(rng);
+  const Eigen::Vector2d d(std::cos(th), std::sin(th)), e(-d.y(), d.x());
+  return DAQM::Tangent_tensor::from_eigen(std::exp(u(rng)), d, std::exp(u(rng)), e);
+}
+
+/// A PoseRange that streams another range in a given order.
+template <typename Range>
+struct Permuted_poses {
+  const Range& base;
+  std::vector<std::size_t> order;
+  std::size_t number_of_poses() const { return order.size(); }
+  template <typename F>
+  void visit_pose(std::size_t i, F&& f) const { base.visit_pose(order[i], std::forward<F>(f)); }
+};
+
+/// Folder of the shared test data, or empty when it is absent.
+inline std::string shared_data_dir() {
+  for (const char* c : {static_cast<const char*>(std::getenv("DAQM_DATA_DIR")), DAQM_DEFAULT_DATA_DIR})
+    if (c && std::filesystem::is_directory(c)) return c;
+  return {};
+}
+
+struct Face_maps {
+  Mesh::Property_map<Face, Eigen::Matrix3d> metric;
+  Mesh::Property_map<Face, DAQM::Guidance_direction> guidance;
+  Mesh::Property_map<Face, DAQM::Tangent_frame> frame;
+  explicit Face_maps(Mesh& m) {
+    metric = m.add_property_map<Face, Eigen::Matrix3d>("f:test_metric", Eigen::Matrix3d::Zero()).first;
+    guidance = m.add_property_map<Face, DAQM::Guidance_direction>("f:test_guidance").first;
+    frame = m.add_property_map<Face, DAQM::Tangent_frame>("f:test_frame").first;
+    DAQM::reference_face_frames(m, frame);
+  }
+  DAQM::Tangent_tensor local(Face f) const { return frame[f].local(metric[f]); }
+};
+
+} // namespace daqm_test
+
+#endif

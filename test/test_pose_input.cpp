@@ -1,0 +1,175 @@
+// Pose set input: every bad input gets a clear error or the documented handling.
+#include "test_meshes.h"
+
+#include <fstream>
+
+using namespace daqm_test;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Temp_dir {
+  fs::path path;
+  explicit Temp_dir(const std::string& name) : path(fs::temp_directory_path() / ("daqm_test_" + name)) {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~Temp_dir() { fs::remove_all(path); }
+  std::string file(const std::string& name, const std::string& content) const {
+    const std::string f = (path / name).string();
+    std::ofstream(f) << content;
+    return f;
+  }
+};
+
+// Two triangles sharing an edge, a unit square.
+const char* square = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n";
+
+std::string error_of(const std::vector<std::string>& files) {
+  try {
+    DAQM::read_pose_set(files);
+  } catch (const DAQM::Input_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+} // namespace
+
+TEST(PoseInput, ReadsFilesFoldersAndLists) {
+  Temp_dir dir("read");
+  fs::create_directories(dir.path / "set");
+  const std::string b = dir.file("set/0001.obj", "v 0 0 0\nv 2 0 0\nv 2 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n");
+  const std::string a = dir.file("set/0000.obj", square);
+  const Poses from_folder = DAQM::read_pose_set({(dir.path / "set").string()});
+  ASSERT_EQ(from_folder.number_of_poses(), 2u);
+  EXPECT_EQ(from_folder.pose_name(0), a);  // sorted by name
+  EXPECT_EQ(from_folder.positions(1)[1].x(), 2.);
+  dir.file("list.txt", "# poses\nset/0001.obj\n\nset/0000.obj\n");
+  const Poses from_list = DAQM::read_pose_set({(dir.path / "list.txt").string()});
+  EXPECT_EQ(from_list.pose_name(0), (dir.path / "set/0001.obj").string());
+  EXPECT_EQ(from_list.reference_mesh().number_of_faces(), 2u);
+  // PLY and OFF through CGAL::IO as well.
+  const std::string off = dir.file("p.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n");
+  EXPECT_EQ(DAQM::read_pose_set({off, a}).number_of_poses(), 2u);
+}
+
+TEST(PoseInput, ErrorsNameTheFilePoseFaceOrVertex) {
+  Temp_dir dir("errors");
+  const std::string ref = dir.file("ref.obj", square);
+  std::string e = error_of({ref, (dir.path / "missing.obj").string()});
+  EXPECT_NE(e.find("pose 1"), std::string::npos) << e;
+  EXPECT_NE(e.find("missing.obj"), std::string::npos) << e;
+  EXPECT_NE(e.find("not found"), std::string::npos) << e;
+
+  e = error_of({dir.file("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n")});
+  EXPECT_NE(e.find("face 0 has 4 vertices"), std::string::npos) << e;
+  EXPECT_NE(e.find("triangulate"), std::string::npos) << e;
+
+  e = error_of({ref, dir.file("nan.obj", "v 0 0 0\nv 1 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n")});
+  EXPECT_NE(e.find("pose 1"), std::string::npos) << e;
+  EXPECT_NE(e.find("line 3"), std::string::npos) << e;
+  EXPECT_NE(e.find("non-finite"), std::string::npos) << e;
+  {  // Binary PLY carries NaN through the reader: caught by the vertex check.
+    Mesh m = make_plane(1);
+    m.point(Vertex(2)) = Point(1., std::nan(""), 0.);
+    const std::string ply = (dir.path / "nan.ply").string();
+    std::ofstream out(ply, std::ios::binary);
+    CGAL::IO::set_binary_mode(out);
+    CGAL::IO::write_PLY(out, m);
+    out.close();
+    e = error_of({ply});
+    EXPECT_NE(e.find("reference pose 0"), std::string::npos) << e;
+    EXPECT_NE(e.find("vertex 2 has a non-finite coordinate"), std::string::npos) << e;
+  }
+  {
+    Poses p(make_plane(1));
+    std::vector<Point> bad = p.positions(0);
+    bad[3] = Point(std::numeric_limits<double>::infinity(), 0., 0.);
+    try {
+      p.add_pose(bad, "programmatic pose");
+      ADD_FAILURE() << "accepted an infinite coordinate";
+    } catch (const DAQM::Input_error& x) {
+      EXPECT_NE(std::string(x.what()).find("programmatic pose: vertex 3"), std::string::npos) << x.what();
+    }
+  }
+
+  e = error_of({ref, dir.file("count.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 5 5 5\nf 1 2 3\nf 1 3 4\n")});
+  EXPECT_NE(e.find("5 vertices"), std::string::npos) << e;
+  EXPECT_NE(e.find("ref.obj"), std::string::npos) << e;
+
+  e = error_of({ref, dir.file("faces.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 4 3\n")});
+  EXPECT_NE(e.find("face 1 is (0 3 2)"), std::string::npos) << e;
+
+  e = error_of({dir.file("nonmanifold.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n")});
+  EXPECT_NE(e.find("face 2"), std::string::npos) << e;
+  EXPECT_NE(e.find("non-manifold"), std::string::npos) << e;
+
+  e = error_of({dir.file("garbage.obj", "this is not a mesh\n")});
+  EXPECT_NE(e.find("garbage.obj"), std::string::npos) << e;
+
+  e = error_of({dir.file("bad.xyz", "1 2 3\n")});
+  EXPECT_NE(e.find("bad.xyz"), std::string::npos) << e;
+
+  e = error_of({dir.file("range.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n")});
+  EXPECT_FALSE(e.empty());
+
+  fs::create_directories(dir.path / "empty");
+  e = error_of({(dir.path / "empty").string()});
+  EXPECT_NE(e.find("contains no"), std::string::npos) << e;
+}
+
+TEST(PoseInput, DegenerateReferenceFaceTakesItsNeighboursMetric) {
+  Mesh mesh = make_plane(4);
+  Poses poses(mesh);
+  poses.add_pose(deformed(mesh, [](const Eigen::Vector3d& x) { return Eigen::Vector3d(2. * x.x(), x.y(), 0.); }), "s");
+  // Vertex 1 = (0.25, 0) moved onto the diagonal from vertex 0 (0, 0) to vertex 6 (0.25, 0.25):
+  // face (0, 1, 6) has zero area in pose 0, its neighbours stay valid.
+  Mesh degenerate = mesh;
+  degenerate.point(Vertex(1)) = Point(0.125, 0.125, 0.);
+  Poses dposes(degenerate);
+  dposes.add_pose(poses.positions(1), "s");
+  Face_maps maps(degenerate);
+  DAQM::Exact_maximum_combiner c;
+  const auto r = DAQM::compute_deformation_metric(degenerate, dposes, DAQM::Euclidean_metric(), c, DAQM::No_guidance(),
+                                                  maps.metric, maps.guidance);
+  EXPECT_EQ(r.pose_faces[0].degenerate_reference, 1u);
+  EXPECT_EQ(r.filled_faces, 1u);
+  for (Face f : degenerate.faces()) {
+    ASSERT_TRUE(maps.metric[f].allFinite());
+    EXPECT_GT(maps.metric[f].trace(), 0.);
+  }
+}
+
+TEST(PoseInput, FlippedAndDegeneratePoseFacesAreSkippedAndCounted) {
+  Mesh mesh = make_plane(4);
+  Poses poses(mesh);
+  std::vector<Point> fold = poses.positions(0);
+  // Interior vertex 6 = (0.25, 0.25) pushed across its neighbours: the faces around it fold over.
+  fold[6] = Point(-0.3, -0.3, 0.);
+  std::vector<Point> collapse = poses.positions(0);
+  collapse[24] = collapse[18];  // corner (1,1) onto (0.75, 0.75): its two faces become degenerate lines/points
+  poses.add_pose(fold, "fold");
+  poses.add_pose(collapse, "collapse");
+  Face_maps maps(mesh);
+  DAQM::Average_combiner avg;
+  const auto r = DAQM::compute_deformation_metric(mesh, poses, DAQM::Euclidean_metric(), avg, DAQM::No_guidance(),
+                                                  maps.metric, maps.guidance);
+  EXPECT_GT(r.pose_faces[1].flipped, 0u);
+  EXPECT_EQ(r.pose_faces[1].degenerate, 0u);
+  EXPECT_GT(r.pose_faces[2].degenerate, 0u);
+  EXPECT_EQ(r.skipped_contributions, r.pose_faces[1].flipped + r.pose_faces[2].degenerate);
+  // A face skipped in both extra poses averages pose 0 alone: the identity.
+  auto status = mesh.add_property_map<Face, DAQM::Face_pose_status>("f:st").first;
+  auto J = mesh.add_property_map<Face, Eigen::Matrix2d>("f:J").first;
+  DAQM::face_jacobians(mesh, poses.pose_point_map(1), J, status);
+  std::size_t checked = 0;
+  for (Face f : mesh.faces()) {
+    ASSERT_TRUE(maps.metric[f].allFinite());
+    if (status[f] != DAQM::Face_pose_status::flipped) continue;
+    EXPECT_EQ(J[f], Eigen::Matrix2d::Zero());
+    ++checked;
+  }
+  EXPECT_EQ(checked, r.pose_faces[1].flipped);
+}

@@ -1,0 +1,47 @@
+// daqm: deformation-aware quad meshing from the command line.
+#include "commands.h"
+
+#include <CGAL/Deformation_aware_quad_meshing/example_poses.h>
+#include <CGAL/Deformation_aware_quad_meshing/field_io.h>
+
+#include <iostream>
+
+namespace DAQM = CGAL::Deformation_aware_quad_meshing;
+
+namespace daqm_tool {
+
+void add_example_poses_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("example-poses", "Write the bundled example pose set: a capsule arm bent at the "
+                                                  "elbow and stretched by linear blend skinning");
+  auto out = std::make_shared<std::string>();
+  auto poses = std::make_shared<std::size_t>(4);
+  auto bend = std::make_shared<double>(DAQM::Arm_example().max_bend_degrees);
+  cmd->add_option("--out", *out, "Output folder (files 0000.obj, 0001.obj, ...)")->required();
+  cmd->add_option("--poses", *poses, "Number of poses, including the straight reference")->check(CLI::Range(1, 10000));
+  cmd->add_option("--bend", *bend, "Elbow angle of the last pose, degrees")->check(CLI::Range(0., 170.));
+  cmd->callback([=] {
+    DAQM::Arm_example a;
+    a.max_bend_degrees = *bend;
+    const auto files = DAQM::write_pose_set(DAQM::make_arm_poses(*poses, a), *out);
+    std::cout << "wrote " << files.size() << " poses to " << *out << '\n';
+  });
+}
+
+} // namespace daqm_tool
+
+int main(int argc, char** argv) {
+  CLI::App app{"daqm: one quad mesh with static connectivity that stays good in every pose "
+               "(Zhou, Campen, Zorin, Tu, Silva 2018)"};
+  app.require_subcommand(1);
+  daqm_tool::add_example_poses_command(app);
+  daqm_tool::add_metric_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "daqm: error: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}
