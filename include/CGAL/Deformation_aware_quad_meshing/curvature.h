@@ -129,9 +129,11 @@ void estimate_principal_curvatures(const TriangleMesh& mesh, VertexCurvatureMap 
   using Domain = internal::Triangle_domain<TriangleMesh>;
   Domain domain(mesh, vpm);
   internal::Pose_geometry<Domain> pose(domain);
-  pose.load(vpm, threads);
   std::vector<Principal_curvatures> pc;
-  internal::Jet_fitter(domain, rings).fit(pose.points(), pose.vertex_normals(), pc, threads);
+  internal::with_threads(threads, [&] {
+    pose.load(vpm, threads);
+    internal::Jet_fitter(domain, rings).fit(pose.points(), pose.vertex_normals(), pc, threads);
+  });
   for (std::size_t v = 0; v < domain.number_of_vertices(); ++v) put(curvature_map, domain.vertices[v], pc[v]);
 }
 

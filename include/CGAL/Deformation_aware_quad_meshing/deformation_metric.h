@@ -86,7 +86,9 @@ std::size_t fill_missing_metrics(const Domain& d, std::vector<Eigen::Matrix3d>& 
 /// neighbours' metric.
 ///
 /// Named parameters: `vertex_point_map` (pose 0; default the mesh's points),
-/// `number_of_threads` (0 = all), `jet_fitting_rings` (2), `progress_callback`.
+/// `number_of_threads` (0 = all), `jet_fitting_rings` (2), `progress_callback`,
+/// `pullback_cache_bytes` (256 MiB: multi-pass combiners replay the pulled-back
+/// metrics of the first pass when faces x poses x 24 bytes fit, else re-stream).
 template <typename TriangleMesh, typename PoseRange, typename PoseMetric, typename Combiner, typename Guidance,
           typename FaceMetricMap, typename FaceGuidanceMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -102,6 +104,7 @@ Deformation_metric_report compute_deformation_metric(const TriangleMesh& mesh, c
   const int threads = internal::choose(np, internal_np::number_of_threads_t{}, 0);
   const int rings = internal::choose(np, internal_np::jet_fitting_rings_t{}, 2);
   const Progress_callback progress = internal::choose(np, internal_np::progress_callback_t{}, Progress_callback());
+  const double cache_bytes = internal::choose(np, internal_np::pullback_cache_bytes_t{}, double(256u << 20));
 
   using Domain = internal::Triangle_domain<TriangleMesh>;
   const Domain domain(mesh, vpm);
@@ -125,17 +128,38 @@ Deformation_metric_report compute_deformation_metric(const TriangleMesh& mesh, c
   rosy.begin(nf);
   combiner.begin(nf);
 
+  // Later passes replay the pulled-back metrics of pass 0 when they fit in the
+  // cache budget; otherwise every pass streams the poses again (memory O(faces)).
+  const bool use_cache = double(nf) * double(np_) * sizeof(Tangent_tensor) <= cache_bytes;
+  std::vector<Tangent_tensor> cache;
+  bool cache_filled = false;
+  auto skipped = [](const Tangent_tensor& g) { return std::isnan(g.xx); };
+
+  internal::with_threads(threads, [&] {
   for (unsigned pass = 0;; ++pass) {
     combiner.begin_pass(pass);
     const bool guide = pass == 0 && !no_guidance;
     for (std::size_t i = 0; i < np_; ++i) {
       const bool combine = combiner.uses_pose(i, pass);
       if (!combine && !guide) continue;
+      if (cache_filled) {
+        const Tangent_tensor* row = cache.data() + i * nf;
+        internal::parallel_chunks(nf, threads, [&](std::size_t b, std::size_t e) {
+          for (std::size_t f = b; f < e; ++f)
+            if (!skipped(row[f])) combiner.add(f, i, row[f]);
+        });
+        continue;
+      }
       poses.visit_pose(i, [&](const auto& pose_vpm) { pose.load(pose_vpm, threads); });
       if (need_curvature) {
         const auto t0 = Clock::now();
         fitter->fit(pose.points(), pose.vertex_normals(), curvatures, threads);
         report.seconds_curvature += std::chrono::duration<double>(Clock::now() - t0).count();
+      }
+      Tangent_tensor* row = nullptr;
+      if (use_cache && pass == 0) {
+        if (cache.empty()) cache.resize(nf * np_);
+        row = cache.data() + i * nf;
       }
       std::atomic<std::size_t> counts[4] = {{0}, {0}, {0}, {0}};
       internal::parallel_chunks(nf, threads, [&](std::size_t b, std::size_t e) {
@@ -146,17 +170,23 @@ Deformation_metric_report compute_deformation_metric(const TriangleMesh& mesh, c
         for (std::size_t f = b; f < e; ++f) {
           const Face_pose_status s = pose.status(f);
           ++local[int(s)];
-          if (s != Face_pose_status::valid) continue;
+          if (s != Face_pose_status::valid) {
+            if (row) row[f] = Tangent_tensor(std::nan(""), 0., 0.);
+            continue;
+          }
+          Tangent_tensor g;
           if constexpr (fast_metric && no_guidance) {
-            combiner.add(f, i, pose.euclidean_pullback(f) * metric.scale());
+            g = pose.euclidean_pullback(f) * metric.scale();
           } else {
             data.face = f;
             pose.jacobian(f, data.frame, data.jacobian);
             if (need_curvature) data.shape_operator = internal::face_shape_operator(curvatures, domain.triangles[f], data.frame);
-            if (combine) combiner.add(f, i, pullback(metric(data), data.jacobian));
+            g = pullback(metric(data), data.jacobian);
             if constexpr (!no_guidance)
               if (guide) rosy.add(f, data.jacobian.inverse() * guidance(data));
           }
+          if (combine) combiner.add(f, i, g);
+          if (row) row[f] = g;
         }
         for (int k = 0; k < 4; ++k) counts[k] += local[k];
       });
@@ -170,8 +200,14 @@ Deformation_metric_report compute_deformation_metric(const TriangleMesh& mesh, c
       }
       if (progress) progress("metric pass " + std::to_string(pass + 1), double(i + 1) / double(np_));
     }
+    // The cache is complete only if pass 0 visited every pose.
+    if (use_cache && pass == 0) {
+      cache_filled = true;
+      for (std::size_t i = 0; i < np_; ++i) cache_filled = cache_filled && combiner.uses_pose(i, 0);
+    }
     if (!combiner.end_pass()) { report.passes = pass + 1; break; }
   }
+  });
 
   std::vector<Eigen::Matrix3d> world(nf);
   std::vector<char> known(nf, 0);

@@ -140,7 +140,7 @@ Pose_face_counts face_jacobians(const TriangleMesh& mesh, PosePointMap pose_poin
   const int threads = internal::choose(np, internal_np::number_of_threads_t{}, 0);
   internal::Triangle_domain<TriangleMesh> domain(mesh, vpm);
   internal::Pose_geometry<internal::Triangle_domain<TriangleMesh>> pose(domain);
-  pose.load(pose_point_map, threads);
+  internal::with_threads(threads, [&] { pose.load(pose_point_map, threads); });
   Pose_face_counts counts;
   for (std::size_t f = 0; f < domain.number_of_faces(); ++f) {
     const Face_pose_status s = pose.status(f);
@@ -169,7 +169,7 @@ void vertex_jacobians(const TriangleMesh& mesh, PosePointMap pose_point_map, Ver
   using Domain = internal::Triangle_domain<TriangleMesh>;
   Domain domain(mesh, vpm);
   internal::Pose_geometry<Domain> pose(domain);
-  pose.load(pose_point_map, threads);
+  internal::with_threads(threads, [&] { pose.load(pose_point_map, threads); });
   const std::size_t nv = domain.number_of_vertices();
   std::vector<Eigen::Matrix3d> sum(nv, Eigen::Matrix3d::Zero());
   const std::vector<Eigen::Vector3d>& pose_vertex_normal = pose.vertex_normals();

@@ -25,6 +25,7 @@ DAQM_PARAMETER_TAG(blend_factor)
 DAQM_PARAMETER_TAG(max_verification_passes)
 DAQM_PARAMETER_TAG(progress_callback)
 DAQM_PARAMETER_TAG(guidance_salient_threshold)
+DAQM_PARAMETER_TAG(pullback_cache_bytes)
 #undef DAQM_PARAMETER_TAG
 } // namespace internal_np
 
@@ -56,6 +57,8 @@ DAQM_PARAMETER_FUNCTION(max_verification_passes)
 DAQM_PARAMETER_FUNCTION(progress_callback)
 /// Anisotropy threshold of the binary salient curvature filter; <= 0: continuous weights (default 0).
 DAQM_PARAMETER_FUNCTION(guidance_salient_threshold)
+/// Memory budget (bytes, double) for replaying pulled-back metrics across passes (default 256 MiB; 0 = always re-stream).
+DAQM_PARAMETER_FUNCTION(pullback_cache_bytes)
 #undef DAQM_PARAMETER_FUNCTION
 } // namespace parameters
 

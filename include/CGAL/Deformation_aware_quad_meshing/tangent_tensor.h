@@ -48,7 +48,7 @@ struct Tangent_tensor {
 
   /// Eigenvalues in increasing order, closed form for 2x2 symmetric matrices.
   void eigenvalues(double& lmin, double& lmax) const {
-    const double m = 0.5 * (xx + yy), d = std::hypot(0.5 * (xx - yy), xy);
+    const double h = 0.5 * (xx - yy), m = 0.5 * (xx + yy), d = std::sqrt(h * h + xy * xy);  // hypot is slow, no overflow risk here
     lmin = m - d;
     lmax = m + d;
   }

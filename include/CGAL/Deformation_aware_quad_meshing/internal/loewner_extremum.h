@@ -83,26 +83,106 @@ inline Tangent_tensor barrier_upper_bound(const Tangent_tensor* g, std::size_t k
   return Tangent_tensor(Eigen::Matrix2d(X.inverse() / scale));
 }
 
+/// Disk picture of 2x2 tensors: g = [[a+b, c], [c, a-b]] is the disk of centre
+/// (b, c) and radius a, det g = a^2 - b^2 - c^2, and G >= g iff disk(g) lies in
+/// disk(G). With three active constraints the optimum is therefore a circle
+/// internally tangent to three circles (Apollonius' problem): two linear
+/// equations give the centre as an affine function of the radius, one quadratic
+/// gives the radius. Writes up to two candidates; returns how many.
+inline int apollonius_upper_bounds(const Tangent_tensor& g1, const Tangent_tensor& g2, const Tangent_tensor& g3,
+                                   Tangent_tensor out[2]) {
+  auto disk = [](const Tangent_tensor& g) {
+    return Eigen::Vector3d(0.5 * (g.xx - g.yy), g.xy, 0.5 * (g.xx + g.yy));
+  };
+  const Eigen::Vector3d d1 = disk(g1), d2 = disk(g2), d3 = disk(g3);
+  // |p - p_j|^2 = (R - a_j)^2; subtracting j = 1 from j = 2, 3 gives M p = u + R w.
+  Eigen::Matrix2d M;
+  M << 2. * (d2.x() - d1.x()), 2. * (d2.y() - d1.y()), 2. * (d3.x() - d1.x()), 2. * (d3.y() - d1.y());
+  auto sq = [](const Eigen::Vector3d& d) { return d.x() * d.x() + d.y() * d.y() - d.z() * d.z(); };
+  const Eigen::Vector2d u(sq(d2) - sq(d1), sq(d3) - sq(d1));
+  const Eigen::Vector2d w(2. * (d2.z() - d1.z()), 2. * (d3.z() - d1.z()));
+  const double det = M.determinant();
+  const double scale = M.cwiseAbs().maxCoeff();
+  if (!(std::abs(det) > 1e-12 * scale * scale)) return 0;  // collinear centres: left to the barrier
+  const Eigen::Matrix2d Mi = M.inverse();
+  const Eigen::Vector2d p0 = Mi * u, q = Mi * w;
+  const Eigen::Vector2d d = p0 - Eigen::Vector2d(d1.x(), d1.y());
+  // |d + R q|^2 = (R - a1)^2
+  const double A = q.squaredNorm() - 1., B = 2. * (d.dot(q) + d1.z()), C = d.squaredNorm() - d1.z() * d1.z();
+  double roots[2];
+  int n = 0;
+  if (std::abs(A) < 1e-14 * (std::abs(B) + std::abs(C))) {
+    if (B != 0.) roots[n++] = -C / B;
+  } else {
+    const double disc = B * B - 4. * A * C;
+    if (disc < 0.) return 0;
+    const double sdisc = std::sqrt(disc), t = -0.5 * (B + (B >= 0. ? sdisc : -sdisc));
+    roots[n++] = t / A;
+    if (t != 0.) roots[n++] = C / t;
+  }
+  int k = 0;
+  const Eigen::Vector3d disks[3] = {d1, d2, d3};
+  for (int r = 0; r < n; ++r) {
+    double R = roots[r];
+    if (!(R >= std::max(d1.z(), std::max(d2.z(), d3.z())) * (1. - 1e-12))) continue;
+    Eigen::Vector2d p = p0 + R * q;
+    // Nearly concentric disks make the elimination lose digits: a few Newton
+    // steps on |p - p_j| = R - a_j restore them.
+    for (int it = 0; it < 3; ++it) {
+      Eigen::Matrix3d Jn;
+      Eigen::Vector3d F;
+      bool ok = true;
+      for (int j = 0; j < 3; ++j) {
+        const Eigen::Vector2d e = p - Eigen::Vector2d(disks[j].x(), disks[j].y());
+        const double len = e.norm();
+        if (!(len > 1e-300)) { ok = false; break; }
+        F[j] = len - R + disks[j].z();
+        Jn.row(j) << e.x() / len, e.y() / len, -1.;
+      }
+      if (!ok) break;
+      const Eigen::Vector3d step = Jn.partialPivLu().solve(F);
+      if (!step.allFinite()) break;
+      p -= step.head<2>();
+      R -= step[2];
+    }
+    out[k++] = Tangent_tensor(R + p.x(), p.y(), R - p.x());
+  }
+  return k;
+}
+
 /// The minimum-determinant G with G >= g_j for all j (Loewner order), i.e. the
 /// exact solution of problem (3). At most three constraints are active at the
-/// optimum; singletons and pairs are tried first in closed form.
+/// optimum: singletons, pairs and triples are tried in closed form, in that
+/// order; the barrier method is the fallback for degenerate triples.
 inline Tangent_tensor loewner_upper_bound(const Tangent_tensor* g, std::size_t k) {
+  // Closed forms are exact only up to rounding, so every candidate is checked
+  // with a small tolerance and the feasible one of least determinant wins
+  // (in exact arithmetic the first feasible singleton or pair would already be optimal).
   auto feasible = [&](const Tangent_tensor& G) {
     for (std::size_t j = 0; j < k; ++j)
-      if (!dominates(G, g[j], 1e-13)) return false;
+      if (!dominates(G, g[j], 1e-11)) return false;  // well below loewner_tolerance
     return true;
   };
-  for (std::size_t j = 0; j < k; ++j)
-    if (feasible(g[j])) return g[j];
   bool found = false;
   Tangent_tensor best;
-  for (std::size_t a = 0; a < k; ++a)
-    for (std::size_t b = a + 1; b < k; ++b) {
-      const Tangent_tensor G = pair_upper_bound(g[a], g[b]);
-      if (feasible(G) && (!found || G.determinant() < best.determinant())) { best = G; found = true; }
+  auto consider = [&](const Tangent_tensor& G) {
+    if (G.determinant() > 0. && G.xx > 0. && (!found || G.determinant() < best.determinant()) && feasible(G)) {
+      best = G;
+      found = true;
     }
+  };
+  for (std::size_t j = 0; j < k; ++j) consider(g[j]);
+  for (std::size_t a = 0; a < k; ++a)
+    for (std::size_t b = a + 1; b < k; ++b) consider(pair_upper_bound(g[a], g[b]));
+  for (std::size_t a = 0; a < k; ++a)
+    for (std::size_t b = a + 1; b < k; ++b)
+      for (std::size_t c = b + 1; c < k; ++c) {
+        Tangent_tensor candidates[2];
+        const int n = apollonius_upper_bounds(g[a], g[b], g[c], candidates);
+        for (int m = 0; m < n; ++m) consider(candidates[m]);
+      }
   if (found) return best;
-  return barrier_upper_bound(g, k);
+  return barrier_upper_bound(g, k);  // degenerate configurations (collinear disk centres)
 }
 
 /// Streaming state of one face for the exact extremum: the current optimum and

@@ -14,23 +14,30 @@ namespace CGAL {
 namespace Deformation_aware_quad_meshing {
 namespace internal {
 
-/// Calls body(begin, end) on disjoint chunks covering [0, n). Each index is
-/// handled by exactly one call and bodies write only per-index data, so the
-/// result never depends on the number of threads.
+/// Runs f with at most `threads` worker threads (0 = all cores). The loops
+/// below run inside it, so one arena serves a whole computation instead of one
+/// per loop.
+template <typename F>
+void with_threads(int threads, const F& f) {
+#ifdef CGAL_LINKED_WITH_TBB
+  if (threads > 1) {
+    tbb::task_arena arena(threads);
+    arena.execute(f);
+    return;
+  }
+#endif
+  f();
+}
+
+/// Calls body(begin, end) on disjoint chunks covering [0, n), in parallel
+/// unless threads == 1. Each index is handled by exactly one call and bodies
+/// write only per-index data, so results never depend on the thread count.
 template <typename Body>
 void parallel_chunks(std::size_t n, int threads, const Body& body, std::size_t grain = 2048) {
 #ifdef CGAL_LINKED_WITH_TBB
   if (threads != 1 && n > grain) {
-    auto run = [&] {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
-                        [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
-    };
-    if (threads > 0) {
-      tbb::task_arena arena(threads);
-      arena.execute(run);
-    } else {
-      run();
-    }
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
+                      [&](const tbb::blocked_range<std::size_t>& r) { body(r.begin(), r.end()); });
     return;
   }
 #endif

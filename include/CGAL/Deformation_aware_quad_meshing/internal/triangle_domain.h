@@ -25,8 +25,11 @@ constexpr double degenerate_sine = 1e-10;
 /// Unit normal of the triangle with edges u, w; zero when it is degenerate.
 inline Eigen::Vector3d face_unit_normal(const Eigen::Vector3d& u, const Eigen::Vector3d& w) {
   const Eigen::Vector3d c = u.cross(w);
-  const double s = c.norm();
-  return (s > degenerate_sine * u.norm() * w.norm() && std::isfinite(s)) ? Eigen::Vector3d(c / s) : Eigen::Vector3d::Zero();
+  const double s2 = c.squaredNorm();
+  // One square root per face: this runs for every face of every pose.
+  if (!(s2 > degenerate_sine * degenerate_sine * u.squaredNorm() * w.squaredNorm()) || !std::isfinite(s2))
+    return Eigen::Vector3d::Zero();
+  return c * (1. / std::sqrt(s2));
 }
 
 template <typename P>
