@@ -1,7 +1,8 @@
 // Throughput of the metric stage (Jacobian + pullback + combine), in face-poses
 // per second, for every combiner: on ../shared/data/samba when present and on
 // a synthetic 1M-face mesh with 100 poses generated on the fly (streamed: one
-// pose in memory at a time). Prints a table; timings are wall-clock.
+// pose in memory at a time). Prints a table; timings are wall-clock, best of
+// three runs. "reference" reads pose 0 only, so its rate counts poses it skips.
 //
 //   bench_metric_throughput [--faces-scale S] [--poses N] [--threads T]
 #include <CGAL/deformation_aware_quad_meshing.h>
@@ -45,12 +46,13 @@ struct Synthetic_poses {
   void visit_pose(std::size_t i, F&& f) const {
     buffer.resize(mesh.number_of_vertices());
     const double phase = 0.37 * double(i), amp = i == 0 ? 0. : 0.3;
-    for (auto v : mesh.vertices()) {
-      const auto& p = mesh.point(v);
+    // Generated in parallel, as a reader of pose files would decode them.
+    DAQM::internal::parallel_for_each_index(buffer.size(), 0, [&](std::size_t v) {
+      const auto& p = mesh.point(Mesh::Vertex_index(std::uint32_t(v)));
       const double s = 1. + amp * std::sin(2. * p.x() + phase);
-      buffer[std::size_t(v)] = {p.x() * (1. + 0.5 * amp * std::cos(p.x() + phase)), p.y() * s,
-                                p.z() * s + amp * std::sin(p.x() + phase)};
-    }
+      buffer[v] = {p.x() * (1. + 0.5 * amp * std::cos(p.x() + phase)), p.y() * s,
+                   p.z() * s + amp * std::sin(p.x() + phase)};
+    });
     f(CGAL::make_property_map(buffer));
   }
 };
@@ -67,11 +69,16 @@ template <typename Range, typename Combiner>
 Row run(const std::string& set, Mesh& mesh, const Range& range, Combiner combiner, int threads) {
   auto metric = mesh.add_property_map<Mesh::Face_index, Eigen::Matrix3d>("f:bench_metric").first;
   auto guidance = mesh.add_property_map<Mesh::Face_index, DAQM::Guidance_direction>("f:bench_guidance").first;
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto r = DAQM::compute_deformation_metric(mesh, range, DAQM::Euclidean_metric(), combiner, DAQM::No_guidance(),
-                                                  metric, guidance, DAQM::parameters::number_of_threads(threads));
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return {set, Combiner::name(), r.faces, r.poses, threads, r.passes, s};
+  // Best of three: the first run also pays for page faults of fresh allocations.
+  double best = 1e300;
+  DAQM::Deformation_metric_report r;
+  for (int rep = 0; rep < 3; ++rep) {
+    const auto t0 = std::chrono::steady_clock::now();
+    r = DAQM::compute_deformation_metric(mesh, range, DAQM::Euclidean_metric(), combiner, DAQM::No_guidance(), metric,
+                                         guidance, DAQM::parameters::number_of_threads(threads));
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return {set, Combiner::name(), r.faces, r.poses, threads, r.passes, best};
 }
 
 template <typename Range>
@@ -138,7 +145,8 @@ int main(int argc, char** argv) {
   const double gen = streaming_only_seconds(synthetic, mesh);
   run_all(rows, "synthetic", mesh, synthetic, threads);
   print(rows);
-  std::printf("\nsynthetic pose generation alone (included above): %.3f s for %zu poses\n", gen, poses);
+  std::printf("\nsynthetic pose generation alone (included above, once per streamed pass): %.3f s for %zu poses\n",
+              gen, poses);
   std::printf("memory: current RSS %.0f MiB, peak RSS %.0f MiB (%zu faces, one pose buffer of %.0f MiB)\n",
               current_rss_mib(), peak_rss_mib(), mesh.number_of_faces(),
               double(mesh.number_of_vertices()) * 24. / (1024. * 1024.));

@@ -36,7 +36,7 @@ public:
   template <typename VertexPointMap>
   void load(VertexPointMap vpm, int threads) {
     m_points.resize(m_d.number_of_vertices());
-    for (std::size_t i = 0; i < m_d.vertices.size(); ++i) m_points[i] = to_eigen(get(vpm, m_d.vertices[i]));
+    parallel_for_each_index(m_d.vertices.size(), threads, [&](std::size_t i) { m_points[i] = to_eigen(get(vpm, m_d.vertices[i])); });
     load_normals(threads);
   }
   /// Positions indexed like `Domain::reference_points`.
