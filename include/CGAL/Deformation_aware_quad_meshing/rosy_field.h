@@ -1,0 +1,340 @@
+// Copyright (c) 2026 DAQM contributors. Header-only, C++17.
+#ifndef CGAL_DEFORMATION_AWARE_QUAD_MESHING_ROSY_FIELD_H
+#define CGAL_DEFORMATION_AWARE_QUAD_MESHING_ROSY_FIELD_H
+
+#include <CGAL/Deformation_aware_quad_meshing/internal/multiresolution_hierarchy.h>
+#include <CGAL/Deformation_aware_quad_meshing/internal/parallel.h>
+#include <CGAL/Deformation_aware_quad_meshing/internal/triangle_domain.h>
+#include <CGAL/Deformation_aware_quad_meshing/jacobian_field.h>
+#include <CGAL/Deformation_aware_quad_meshing/parameters.h>
+
+#include <complex>
+#include <random>
+
+namespace CGAL {
+namespace Deformation_aware_quad_meshing {
+
+namespace internal_np {
+struct guidance_weight_t {};
+struct boundary_alignment_t {};
+} // namespace internal_np
+namespace parameters {
+/// Weight of the guidance alignment term relative to smoothness (default 1).
+template <typename T, typename Base = CGAL::parameters::Default_named_parameters>
+CGAL::Named_function_parameters<T, internal_np::guidance_weight_t, Base> guidance_weight(const T& v, const Base& b = Base()) {
+  return CGAL::Named_function_parameters<T, internal_np::guidance_weight_t, Base>(v, b);
+}
+/// Align the cross field to boundary tangents (default true).
+template <typename T, typename Base = CGAL::parameters::Default_named_parameters>
+CGAL::Named_function_parameters<T, internal_np::boundary_alignment_t, Base> boundary_alignment(const T& v, const Base& b = Base()) {
+  return CGAL::Named_function_parameters<T, internal_np::boundary_alignment_t, Base>(v, b);
+}
+} // namespace parameters
+
+/// \ingroup PkgDAQMRef
+/// A singularity of the cross field: a face of the reference mesh and its
+/// index in quarter turns (+1 = +1/4, -1 = -1/4, 2 = 1/2).
+struct Cross_field_singularity {
+  std::size_t face;
+  int quarter_index;
+};
+
+/// What `compute_cross_field()` did.
+struct Cross_field_report {
+  std::size_t levels = 0;
+  std::vector<std::size_t> level_sizes;       ///< vertices per level, finest first
+  std::vector<double> energy_before, energy_after;  ///< smoothness energy per level, finest first
+  std::vector<Cross_field_singularity> singularities;
+  int index_sum_quarters = 0;  ///< sum of quarter indices (4 x Euler characteristic on closed meshes)
+};
+
+namespace internal {
+
+/// Directions of the (at most two) boundary edges at a vertex, zero if none.
+using Boundary_tangents = std::array<Eigen::Vector3d, 2>;
+
+/// Per-vertex geometry of the metric-aware 4-RoSy field of section 6.1: the
+/// vertex frame F, S = sqrt(g) and its inverse. A cross is stored by one
+/// g-unit world vector o; its members are R_g(o, n, k) = F S^-1 rot(k pi/2) S F^T o.
+struct Rosy_vertex {
+  Tangent_frame frame;
+  Eigen::Matrix2d sqrt_g, inv_sqrt_g;
+};
+
+inline Rosy_vertex rosy_vertex(const Eigen::Vector3d& n, const Eigen::Matrix3d& g_world) {
+  Rosy_vertex r;
+  r.frame = vertex_tangent_frame(n);
+  Tangent_tensor g = r.frame.local(g_world);
+  if (!(g.determinant() > 0.) || !g.is_finite()) g = Tangent_tensor::identity();
+  r.sqrt_g = g.sqrt().matrix();
+  r.inv_sqrt_g = r.sqrt_g.inverse();
+  return r;
+}
+
+/// Whitened unit complex number of a world tangent vector in vertex i's space.
+inline std::complex<double> whitened(const Rosy_vertex& v, const Eigen::Vector3d& w) {
+  const Eigen::Vector2d u = v.sqrt_g * v.frame.local(w);
+  const double len = u.norm();
+  return len > 0. ? std::complex<double>(u.x() / len, u.y() / len) : std::complex<double>(1., 0.);
+}
+inline Eigen::Vector3d from_whitened(const Rosy_vertex& v, double theta) {
+  return v.frame.world(Eigen::Vector2d(v.inv_sqrt_g * Eigen::Vector2d(std::cos(theta), std::sin(theta))));
+}
+/// The g-quarter-turn of o: R_g(o, n, 1).
+inline Eigen::Vector3d quarter_turn(const Rosy_vertex& v, const Eigen::Vector3d& o) {
+  const Eigen::Vector2d u = v.sqrt_g * v.frame.local(o);
+  return v.frame.world(Eigen::Vector2d(v.inv_sqrt_g * Eigen::Vector2d(-u.y(), u.x())));
+}
+inline std::complex<double> pow4(std::complex<double> z) { z *= z; return z * z; }
+
+class Rosy_solver {
+public:
+  Rosy_solver(const Hierarchy_level& l, const std::vector<Boundary_tangents>* boundary_tangent, double guidance_weight)
+      : m_l(l), m_boundary(boundary_tangent), m_guidance_weight(guidance_weight) {
+    m_v.resize(l.size());
+    for (std::size_t i = 0; i < l.size(); ++i) m_v[i] = rosy_vertex(l.normal[i], l.metric[i]);
+  }
+  std::vector<Eigen::Vector3d> o;
+
+  /// Neighbour j's cross as a 4-RoSy representation vector in i's whitened space.
+  std::complex<double> neighbour_term(std::size_t i, std::size_t j) const {
+    const Eigen::Matrix3d R = rotation_between_normals(m_l.normal[j], m_l.normal[i]);
+    const Eigen::Vector3d a = R * o[j], b = R * quarter_turn(m_v[j], o[j]);
+    return 0.5 * (pow4(whitened(m_v[i], a)) + pow4(whitened(m_v[i], b)));
+  }
+
+  void update(std::size_t i) {
+    std::complex<double> z(0., 0.);
+    for (std::size_t k = m_l.offsets[i]; k < m_l.offsets[i + 1]; ++k) z += neighbour_term(i, m_l.neighbours[k]);
+    const Guidance_direction& d = m_l.guidance[i];
+    if (d.weight > 0.) z += m_guidance_weight * d.weight * pow4(whitened(m_v[i], d.direction));
+    if (m_boundary && m_l.boundary[i]) {
+      // Each boundary edge direction is a strong alignment term (not a hard
+      // constraint): at a corner both edges are honoured in the 4-RoSy sense.
+      const double w = 100. * double(m_l.offsets[i + 1] - m_l.offsets[i] + 1);
+      for (const Eigen::Vector3d& t : (*m_boundary)[i])
+        if (t.squaredNorm() > 0.) z += w * pow4(whitened(m_v[i], t));
+    }
+    if (std::abs(z) > 0.) o[i] = from_whitened(m_v[i], std::arg(z) / 4.);
+  }
+
+  void smooth(int iterations, int threads) {
+    for (int it = 0; it < iterations; ++it)
+      for (const auto& colour : m_l.colours)
+        parallel_for_each_index(colour.size(), threads, [&](std::size_t k) { update(colour[k]); }, 512);
+  }
+
+  /// Sum over edges of 1 - Re(z_i conj(neighbour term)), in [0, 2] per edge.
+  double energy() const {
+    double e = 0.;
+    for (std::size_t i = 0; i < m_l.size(); ++i) {
+      const std::complex<double> zi = pow4(whitened(m_v[i], o[i]));
+      for (std::size_t k = m_l.offsets[i]; k < m_l.offsets[i + 1]; ++k)
+        if (m_l.neighbours[k] > i) e += 1. - std::real(zi * std::conj(neighbour_term(i, m_l.neighbours[k])));
+    }
+    return e;
+  }
+
+  void random_init(std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> angle(0., 6.283185307179586);
+    o.resize(m_l.size());
+    for (std::size_t i = 0; i < m_l.size(); ++i) o[i] = from_whitened(m_v[i], angle(rng));
+  }
+  /// From the coarser level's solution: project the parent's vector into this plane, g-normalise.
+  void prolong(const Hierarchy_level& coarse, const std::vector<Eigen::Vector3d>& coarse_o) {
+    o.assign(m_l.size(), Eigen::Vector3d::Zero());
+    for (std::size_t c = 0; c < coarse.size(); ++c)
+      for (std::int64_t f : coarse.fine[c]) {
+        if (f < 0) continue;
+        const Eigen::Matrix3d R = rotation_between_normals(coarse.normal[c], m_l.normal[f]);
+        const std::complex<double> u = whitened(m_v[f], R * coarse_o[c]);
+        o[f] = from_whitened(m_v[f], std::arg(u));
+      }
+  }
+
+  /// Period jump k from j to i by the summed angle over vector pairs (section 6.1):
+  /// member l of i matches member l + k of j transported to i.
+  int period_jump(std::size_t i, std::size_t j) const {
+    const Eigen::Matrix3d R = rotation_between_normals(m_l.normal[j], m_l.normal[i]);
+    const Eigen::Vector3d oj = R * o[j], pj = R * quarter_turn(m_v[j], o[j]);
+    const std::complex<double> V[4] = {whitened(m_v[i], oj), whitened(m_v[i], pj), -whitened(m_v[i], oj),
+                                       -whitened(m_v[i], pj)};
+    const std::complex<double> u = whitened(m_v[i], o[i]), U[2] = {u, u * std::complex<double>(0., 1.)};
+    int best = 0;
+    double best_sum = 1e300;
+    for (int k = 0; k < 4; ++k) {
+      double sum = 0.;
+      for (int l = 0; l < 2; ++l) sum += std::abs(std::arg(U[l] * std::conj(V[(l + k) % 4])));
+      if (sum < best_sum) { best_sum = sum; best = k; }
+    }
+    return best;
+  }
+
+private:
+  const Hierarchy_level& m_l;
+  std::vector<Rosy_vertex> m_v;
+  const std::vector<Boundary_tangents>* m_boundary;
+  double m_guidance_weight;
+};
+
+/// Finest level from the reference mesh and the face metric and guidance maps:
+/// vertex metrics are transported face metrics averaged with area weights,
+/// vertex guidance the 4-RoSy mean of the incident faces'.
+template <typename Domain, typename FaceMetricMap, typename FaceGuidanceMap>
+Hierarchy_level finest_level(const Domain& d, FaceMetricMap face_metric, FaceGuidanceMap face_guidance,
+                             std::vector<Boundary_tangents>& boundary_tangent) {
+  Hierarchy_level l;
+  const std::size_t nv = d.number_of_vertices();
+  l.position = d.reference_points;
+  l.normal = d.vertex_normals;
+  l.area.assign(nv, 0.);
+  l.metric.assign(nv, Eigen::Matrix3d::Zero());
+  l.guidance.assign(nv, Guidance_direction());
+  l.boundary.assign(nv, 0);
+  boundary_tangent.assign(nv, {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+  std::vector<std::complex<double>> rosy(nv, {0., 0.});
+  std::vector<Tangent_frame> frames(nv);
+  for (std::size_t v = 0; v < nv; ++v) frames[v] = vertex_tangent_frame(l.normal[v]);
+  for (std::size_t f = 0; f < d.number_of_faces(); ++f) {
+    if (d.degenerate[f]) continue;
+    const Eigen::Matrix3d g = get(face_metric, d.faces[f]);
+    const Guidance_direction gd = get(face_guidance, d.faces[f]);
+    for (int k = 0; k < 3; ++k) {
+      const std::size_t v = d.triangles[f][k];
+      const double a = d.areas[f] / 3.;
+      l.area[v] += a;
+      l.metric[v] += a * transport_metric(g, d.unit_normals[f], l.normal[v]);
+      const Eigen::Vector3d dir = rotation_between_normals(d.unit_normals[f], l.normal[v]) * gd.direction;
+      const Eigen::Vector2d u = frames[v].local(dir);
+      if (u.norm() > 0. && gd.weight > 0.) rosy[v] += a * gd.weight * pow4(std::complex<double>(u.x(), u.y()) / u.norm());
+    }
+  }
+  for (std::size_t v = 0; v < nv; ++v) {
+    if (l.area[v] > 0.) {
+      l.metric[v] /= l.area[v];
+      const double theta = std::arg(rosy[v]) / 4.;
+      l.guidance[v] = {frames[v].world(Eigen::Vector2d(std::cos(theta), std::sin(theta))), std::abs(rosy[v]) / l.area[v]};
+    } else {
+      l.metric[v] = Eigen::Matrix3d::Identity() - l.normal[v] * l.normal[v].transpose();
+      l.area[v] = 1e-30;
+    }
+  }
+  // Adjacency from triangle edges; boundary edges (used once) give boundary tangents.
+  std::vector<std::vector<std::uint32_t>> adj(nv);
+  for (std::size_t f = 0; f < d.number_of_faces(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = d.triangles[f][k], b = d.triangles[f][(k + 1) % 3];
+      adj[a].push_back(b);
+      adj[b].push_back(a);
+      if (d.face_neighbours[f][k] < 0) {
+        l.boundary[a] = l.boundary[b] = 1;
+        Eigen::Vector3d t = d.reference_points[b] - d.reference_points[a];
+        if (t.squaredNorm() > 0.) t.normalize();
+        for (std::uint32_t v : {a, b}) {
+          auto& slot = boundary_tangent[v][0].squaredNorm() == 0. ? boundary_tangent[v][0] : boundary_tangent[v][1];
+          if (slot.squaredNorm() == 0.) slot = t;
+        }
+      }
+    }
+  l.offsets.assign(1, 0);
+  for (auto& a : adj) {
+    std::sort(a.begin(), a.end());
+    a.erase(std::unique(a.begin(), a.end()), a.end());
+    l.neighbours.insert(l.neighbours.end(), a.begin(), a.end());
+    l.offsets.push_back(l.neighbours.size());
+  }
+  for (std::size_t v = 0; v < nv; ++v) {
+    l.fine.push_back({std::int64_t(v), -1});
+    for (Eigen::Vector3d& t : boundary_tangent[v]) {
+      t -= t.dot(l.normal[v]) * l.normal[v];
+      if (t.squaredNorm() > 0.) t.normalize();
+    }
+  }
+  return l;
+}
+
+} // namespace internal
+
+/// \ingroup PkgDAQMRef
+/// The metric-aware 4-RoSy cross field of section 6.1 on the vertices of the
+/// reference mesh: crosses orthonormal under the metric g (`face_metric_map`,
+/// world tangent tensors, e.g. from `compute_deformation_metric()`), smooth in
+/// the intrinsic sense (transport by rotation of tangent planes), softly aligned
+/// to the guidance (`face_guidance_map`) and to boundary tangents. Solved coarse
+/// to fine on a multiresolution hierarchy with colour-parallel Gauss-Seidel.
+/// Writes one g-unit world vector per vertex to `vertex_cross_map`; the other
+/// members are its g-quarter-turns.
+///
+/// Named parameters: `vertex_point_map`, `number_of_iterations` (per level, 20),
+/// `guidance_weight` (1), `boundary_alignment` (true), `random_seed` (0),
+/// `number_of_threads` (0 = all; results do not depend on it).
+template <typename TriangleMesh, typename FaceMetricMap, typename FaceGuidanceMap, typename VertexCrossMap,
+          typename NamedParameters = CGAL::parameters::Default_named_parameters>
+Cross_field_report compute_cross_field(const TriangleMesh& mesh, FaceMetricMap face_metric_map,
+                                       FaceGuidanceMap face_guidance_map, VertexCrossMap vertex_cross_map,
+                                       const NamedParameters& np = CGAL::parameters::default_values()) {
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, mesh));
+  const int threads = internal::choose(np, internal_np::number_of_threads_t{}, 0);
+  const int iterations = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 20);
+  const double guidance_weight = internal::choose(np, internal_np::guidance_weight_t{}, 1.);
+  const bool align_boundary = internal::choose(np, internal_np::boundary_alignment_t{}, true);
+  const unsigned seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
+
+  const internal::Triangle_domain<TriangleMesh> domain(mesh, vpm);
+  std::vector<internal::Boundary_tangents> boundary_tangent;
+  std::vector<internal::Hierarchy_level> levels =
+      internal::build_hierarchy(internal::finest_level(domain, face_metric_map, face_guidance_map, boundary_tangent));
+  // Boundary tangents of coarse levels: those of a fine vertex on the boundary.
+  std::vector<std::vector<internal::Boundary_tangents>> tangents(levels.size());
+  tangents[0] = boundary_tangent;
+  for (std::size_t k = 1; k < levels.size(); ++k) {
+    tangents[k].assign(levels[k].size(), {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+    for (std::size_t c = 0; c < levels[k].size(); ++c)
+      for (std::int64_t f : levels[k].fine[c])
+        if (f >= 0 && tangents[k - 1][f][0].squaredNorm() > 0. && tangents[k][c][0].squaredNorm() == 0.) {
+          const Eigen::Vector3d& n = levels[k].normal[c];
+          for (int s = 0; s < 2; ++s) {
+            const Eigen::Vector3d t = tangents[k - 1][f][s] - tangents[k - 1][f][s].dot(n) * n;
+            if (t.squaredNorm() > 0.) tangents[k][c][s] = t.normalized();
+          }
+        }
+  }
+
+  Cross_field_report report;
+  report.levels = levels.size();
+  for (const auto& l : levels) report.level_sizes.push_back(l.size());
+  report.energy_before.assign(levels.size(), 0.);
+  report.energy_after.assign(levels.size(), 0.);
+  std::vector<Eigen::Vector3d> previous;
+  internal::with_threads(threads, [&] {
+    for (std::size_t k = levels.size(); k-- > 0;) {
+      internal::Rosy_solver solver(levels[k], align_boundary ? &tangents[k] : nullptr, guidance_weight);
+      if (k + 1 == levels.size()) solver.random_init(seed);
+      else solver.prolong(levels[k + 1], previous);
+      report.energy_before[k] = solver.energy();
+      solver.smooth(iterations, threads);
+      report.energy_after[k] = solver.energy();
+      if (k == 0) {
+        for (std::size_t f = 0; f < domain.number_of_faces(); ++f) {
+          const auto& t = domain.triangles[f];
+          const int s = (solver.period_jump(t[0], t[1]) + solver.period_jump(t[1], t[2]) + solver.period_jump(t[2], t[0])) % 4;
+          if (s == 0) continue;
+          const int q = s == 1 ? 1 : s == 3 ? -1 : 2;
+          report.singularities.push_back({f, q});
+          report.index_sum_quarters += q;
+        }
+        for (std::size_t v = 0; v < domain.number_of_vertices(); ++v) put(vertex_cross_map, domain.vertices[v], solver.o[v]);
+      }
+      previous = std::move(solver.o);
+    }
+  });
+  return report;
+}
+
+} // namespace Deformation_aware_quad_meshing
+} // namespace CGAL
+
+#endif
