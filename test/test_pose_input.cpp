@@ -173,3 +173,33 @@ TEST(PoseInput, FlippedAndDegeneratePoseFacesAreSkippedAndCounted) {
   }
   EXPECT_EQ(checked, r.pose_faces[1].flipped);
 }
+
+TEST(PoseInput, FileSequenceStreamsTheSameMetricAsTheInMemorySet) {
+  Temp_dir dir("stream");
+  const Poses arm = DAQM::make_arm_poses(4);
+  DAQM::write_pose_set(arm, dir.path.string());
+  Poses loaded = DAQM::read_pose_set({dir.path.string()});
+  DAQM::Pose_file_sequence<> sequence({dir.path.string()});
+  ASSERT_EQ(sequence.number_of_poses(), 4u);
+  Mesh& m1 = loaded.reference_mesh();
+  Mesh& m2 = sequence.reference_mesh();
+  Face_maps a(m1), b(m2);
+  DAQM::Exact_maximum_combiner c1, c2;
+  DAQM::compute_deformation_metric(m1, loaded, DAQM::Euclidean_metric(), c1, DAQM::Stretch_guidance(), a.metric, a.guidance);
+  DAQM::compute_deformation_metric(m2, sequence, DAQM::Euclidean_metric(), c2, DAQM::Stretch_guidance(), b.metric, b.guidance,
+                                   DAQM::parameters::pullback_cache_bytes(0.));  // force re-reading in every pass
+  for (Face f : m1.faces()) ASSERT_EQ(a.metric[f], b.metric[f]);
+  // A pose file that changed connectivity is reported when it is streamed.
+  dir.file("0002.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  DAQM::Pose_file_sequence<> broken({dir.path.string()});
+  DAQM::Average_combiner avg;
+  Face_maps c(broken.reference_mesh());
+  try {
+    DAQM::compute_deformation_metric(broken.reference_mesh(), broken, DAQM::Euclidean_metric(), avg, DAQM::No_guidance(),
+                                     c.metric, c.guidance);
+    ADD_FAILURE() << "accepted a pose with another vertex count";
+  } catch (const DAQM::Input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("pose 2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("0002.obj"), std::string::npos) << e.what();
+  }
+}

@@ -23,7 +23,7 @@ struct Metric_options {
   std::string metric = "euclidean", combine = "max", guidance = "curvature";
   std::string out, report;
   double uniform_scale = 1., regularization = 1., blend = 0.5, salient = 0.;
-  bool conservative = false, quiet = false;
+  bool conservative = false, quiet = false, stream = false;
   int threads = 0;
 };
 
@@ -41,10 +41,10 @@ double percentile(std::vector<double> v, double p) {
   return v[k];
 }
 
-void run_metric(const Metric_options& o) {
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
-  DAQM::Pose_set<> poses = DAQM::read_pose_set(o.poses);
+using Clock = std::chrono::steady_clock;
+
+template <typename PoseRange>
+void run_metric(const Metric_options& o, PoseRange& poses, Clock::time_point t0) {
   const double load_s = std::chrono::duration<double>(Clock::now() - t0).count();
   using Mesh = DAQM::Pose_set<>::Mesh;
   Mesh& mesh = poses.reference_mesh();
@@ -121,6 +121,17 @@ void run_metric(const Metric_options& o) {
   if (!o.out.empty()) std::cout << std::setw(34) << "fields written to" << o.out << '\n';
 }
 
+void run_metric(const Metric_options& o) {
+  const auto t0 = Clock::now();
+  if (o.stream) {
+    DAQM::Pose_file_sequence<> poses(o.poses);
+    run_metric(o, poses, t0);
+  } else {
+    DAQM::Pose_set<> poses = DAQM::read_pose_set(o.poses);
+    run_metric(o, poses, t0);
+  }
+}
+
 } // namespace
 
 void add_metric_command(CLI::App& app) {
@@ -140,6 +151,7 @@ void add_metric_command(CLI::App& app) {
   cmd->add_option("--report", o->report, "JSON report");
   cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")->check(CLI::NonNegativeNumber);
   cmd->add_flag("--quiet", o->quiet, "No progress line");
+  cmd->add_flag("--stream", o->stream, "Read each pose from its file when needed instead of loading all (for long animations)");
   cmd->callback([o] { run_metric(*o); });
 }
 

@@ -14,6 +14,7 @@
 #include <CGAL/Deformation_aware_quad_meshing/deformation_metric.h>
 #include <CGAL/Deformation_aware_quad_meshing/field_io.h>
 #include <CGAL/Deformation_aware_quad_meshing/runtime_selection.h>
+#include <CGAL/Deformation_aware_quad_meshing/rosy_field.h>
 #include <CGAL/Deformation_aware_quad_meshing/example_poses.h>
 
 #endif

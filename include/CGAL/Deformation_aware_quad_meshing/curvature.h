@@ -122,8 +122,7 @@ template <typename TriangleMesh, typename VertexCurvatureMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
 void estimate_principal_curvatures(const TriangleMesh& mesh, VertexCurvatureMap curvature_map,
                                    const NamedParameters& np = CGAL::parameters::default_values()) {
-  auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
-                                                get_const_property_map(CGAL::vertex_point, mesh));
+  auto vpm = internal::reference_point_map(mesh, np);
   const int threads = internal::choose(np, internal_np::number_of_threads_t{}, 0);
   const int rings = internal::choose(np, internal_np::jet_fitting_rings_t{}, 2);
   using Domain = internal::Triangle_domain<TriangleMesh>;

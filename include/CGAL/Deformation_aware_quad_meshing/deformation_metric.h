@@ -99,8 +99,7 @@ Deformation_metric_report compute_deformation_metric(const TriangleMesh& mesh, c
                                                      const NamedParameters& np = CGAL::parameters::default_values()) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
-  auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
-                                                get_const_property_map(CGAL::vertex_point, mesh));
+  auto vpm = internal::reference_point_map(mesh, np);
   const int threads = internal::choose(np, internal_np::number_of_threads_t{}, 0);
   const int rings = internal::choose(np, internal_np::jet_fitting_rings_t{}, 2);
   const Progress_callback progress = internal::choose(np, internal_np::progress_callback_t{}, Progress_callback());
@@ -238,8 +237,7 @@ template <typename TriangleMesh, typename FaceMetricMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
 double metric_complexity(const TriangleMesh& mesh, FaceMetricMap face_metric_map,
                          const NamedParameters& np = CGAL::parameters::default_values()) {
-  auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
-                                                get_const_property_map(CGAL::vertex_point, mesh));
+  auto vpm = internal::reference_point_map(mesh, np);
   const internal::Triangle_domain<TriangleMesh> d(mesh, vpm);
   double sum = 0.;
   for (std::size_t f = 0; f < d.number_of_faces(); ++f) {

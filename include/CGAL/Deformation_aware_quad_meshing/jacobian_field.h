@@ -135,8 +135,7 @@ template <typename TriangleMesh, typename PosePointMap, typename FaceJacobianMap
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
 Pose_face_counts face_jacobians(const TriangleMesh& mesh, PosePointMap pose_point_map, FaceJacobianMap jacobian_map,
                                 FaceStatusMap status_map, const NamedParameters& np = CGAL::parameters::default_values()) {
-  auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
-                                                get_const_property_map(CGAL::vertex_point, mesh));
+  auto vpm = internal::reference_point_map(mesh, np);
   const int threads = internal::choose(np, internal_np::number_of_threads_t{}, 0);
   internal::Triangle_domain<TriangleMesh> domain(mesh, vpm);
   internal::Pose_geometry<internal::Triangle_domain<TriangleMesh>> pose(domain);
@@ -163,8 +162,7 @@ template <typename TriangleMesh, typename PosePointMap, typename VertexJacobianM
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
 void vertex_jacobians(const TriangleMesh& mesh, PosePointMap pose_point_map, VertexJacobianMap jacobian_map,
                       const NamedParameters& np = CGAL::parameters::default_values()) {
-  auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
-                                                get_const_property_map(CGAL::vertex_point, mesh));
+  auto vpm = internal::reference_point_map(mesh, np);
   const int threads = internal::choose(np, internal_np::number_of_threads_t{}, 0);
   using Domain = internal::Triangle_domain<TriangleMesh>;
   Domain domain(mesh, vpm);
@@ -208,8 +206,7 @@ template <typename TriangleMesh, typename FaceFrameMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
 void reference_face_frames(const TriangleMesh& mesh, FaceFrameMap frame_map,
                            const NamedParameters& np = CGAL::parameters::default_values()) {
-  auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
-                                                get_const_property_map(CGAL::vertex_point, mesh));
+  auto vpm = internal::reference_point_map(mesh, np);
   const internal::Triangle_domain<TriangleMesh> domain(mesh, vpm);
   for (std::size_t f = 0; f < domain.number_of_faces(); ++f) put(frame_map, domain.faces[f], domain.frames[f]);
 }

@@ -26,6 +26,8 @@ DAQM_PARAMETER_TAG(max_verification_passes)
 DAQM_PARAMETER_TAG(progress_callback)
 DAQM_PARAMETER_TAG(guidance_salient_threshold)
 DAQM_PARAMETER_TAG(pullback_cache_bytes)
+DAQM_PARAMETER_TAG(guidance_weight)
+DAQM_PARAMETER_TAG(boundary_alignment)
 #undef DAQM_PARAMETER_TAG
 } // namespace internal_np
 
@@ -59,6 +61,10 @@ DAQM_PARAMETER_FUNCTION(progress_callback)
 DAQM_PARAMETER_FUNCTION(guidance_salient_threshold)
 /// Memory budget (bytes, double) for replaying pulled-back metrics across passes (default 256 MiB; 0 = always re-stream).
 DAQM_PARAMETER_FUNCTION(pullback_cache_bytes)
+/// Weight of the guidance alignment term of the cross field relative to smoothness (default 1).
+DAQM_PARAMETER_FUNCTION(guidance_weight)
+/// Align the cross field to boundary edges (default true).
+DAQM_PARAMETER_FUNCTION(boundary_alignment)
 #undef DAQM_PARAMETER_FUNCTION
 } // namespace parameters
 
@@ -66,6 +72,12 @@ namespace internal {
 template <typename NP, typename Tag, typename D>
 auto choose(const NP& np, Tag tag, const D& d) {
   return CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, tag), d);
+}
+/// The `vertex_point_map` named parameter, or the mesh's own points.
+template <typename Mesh, typename NP>
+auto reference_point_map(const Mesh& mesh, const NP& np) {
+  return CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                            get_const_property_map(CGAL::vertex_point, mesh));
 }
 } // namespace internal
 

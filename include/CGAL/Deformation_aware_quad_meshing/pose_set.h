@@ -139,6 +139,46 @@ Polygon_soup<Point> read_soup(const std::string& file, const std::string& what) 
   return soup;
 }
 
+/// The reference Surface_mesh of a validated soup; vertex i is point i.
+template <typename Point>
+CGAL::Surface_mesh<Point> reference_mesh_from_soup(const Polygon_soup<Point>& ref, const std::string& where) {
+  CGAL::Surface_mesh<Point> mesh;
+  for (const Point& p : ref.points) mesh.add_vertex(p);
+  for (std::size_t f = 0; f < ref.faces.size(); ++f) {
+    using V = typename CGAL::Surface_mesh<Point>::Vertex_index;
+    const auto& t = ref.faces[f];
+    if (mesh.add_face(V(t[0]), V(t[1]), V(t[2])) == CGAL::Surface_mesh<Point>::null_face()) {
+      std::ostringstream s;
+      s << where << ": face " << f << " (" << t[0] << ' ' << t[1] << ' ' << t[2]
+        << ") makes the mesh non-manifold or inconsistently oriented (an edge used by more than two faces, "
+           "twice in one direction, or a duplicated face); repair it first, e.g. with "
+           "CGAL::Polygon_mesh_processing::orient_polygon_soup";
+      throw Input_error(s.str());
+    }
+  }
+  return mesh;
+}
+
+/// Throws unless `soup` has the vertex count and the face list of the reference.
+template <typename Point>
+void check_same_connectivity(const Polygon_soup<Point>& ref, const std::string& ref_file, const Polygon_soup<Point>& soup,
+                             const std::string& where) {
+  if (soup.points.size() != ref.points.size())
+    throw Input_error(where + ": " + std::to_string(soup.points.size()) + " vertices, but the reference (" + ref_file +
+                      ") has " + std::to_string(ref.points.size()));
+  if (soup.faces.size() != ref.faces.size())
+    throw Input_error(where + ": " + std::to_string(soup.faces.size()) + " faces, but the reference (" + ref_file +
+                      ") has " + std::to_string(ref.faces.size()));
+  for (std::size_t f = 0; f < ref.faces.size(); ++f)
+    if (soup.faces[f] != ref.faces[f]) {
+      std::ostringstream s;
+      s << where << ": face " << f << " is (" << soup.faces[f][0] << ' ' << soup.faces[f][1] << ' ' << soup.faces[f][2]
+        << ") but in the reference it is (" << ref.faces[f][0] << ' ' << ref.faces[f][1] << ' ' << ref.faces[f][2]
+        << "): poses must share the reference's face list";
+      throw Input_error(s.str());
+    }
+}
+
 inline bool has_mesh_extension(const std::filesystem::path& p) {
   std::string e = p.extension().string();
   std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
@@ -193,43 +233,52 @@ Pose_set<Point> read_pose_set(const std::vector<std::string>& pose_arguments) {
   const std::vector<std::string> files = expand_pose_arguments(pose_arguments);
   auto what = [&](std::size_t i) { return std::string(i == 0 ? "reference pose 0" : "pose " + std::to_string(i)); };
   internal::Polygon_soup<Point> ref = internal::read_soup<Point>(files[0], what(0));
-
-  CGAL::Surface_mesh<Point> mesh;
-  for (const Point& p : ref.points) mesh.add_vertex(p);
-  for (std::size_t f = 0; f < ref.faces.size(); ++f) {
-    using V = typename CGAL::Surface_mesh<Point>::Vertex_index;
-    const auto& t = ref.faces[f];
-    if (mesh.add_face(V(t[0]), V(t[1]), V(t[2])) == CGAL::Surface_mesh<Point>::null_face()) {
-      std::ostringstream s;
-      s << what(0) << " (" << files[0] << "): face " << f << " (" << t[0] << ' ' << t[1] << ' ' << t[2]
-        << ") makes the mesh non-manifold or inconsistently oriented (an edge used by more than two faces, "
-           "twice in one direction, or a duplicated face); repair it first, e.g. with "
-           "CGAL::Polygon_mesh_processing::orient_polygon_soup";
-      throw Input_error(s.str());
-    }
-  }
-  Pose_set<Point> set(std::move(mesh), files[0]);
+  Pose_set<Point> set(internal::reference_mesh_from_soup(ref, what(0) + " (" + files[0] + ")"), files[0]);
   for (std::size_t i = 1; i < files.size(); ++i) {
     internal::Polygon_soup<Point> soup = internal::read_soup<Point>(files[i], what(i));
-    const std::string where = what(i) + " (" + files[i] + ")";
-    if (soup.points.size() != ref.points.size())
-      throw Input_error(where + ": " + std::to_string(soup.points.size()) + " vertices, but the reference (" + files[0] +
-                        ") has " + std::to_string(ref.points.size()));
-    if (soup.faces.size() != ref.faces.size())
-      throw Input_error(where + ": " + std::to_string(soup.faces.size()) + " faces, but the reference (" + files[0] +
-                        ") has " + std::to_string(ref.faces.size()));
-    for (std::size_t f = 0; f < ref.faces.size(); ++f)
-      if (soup.faces[f] != ref.faces[f]) {
-        std::ostringstream s;
-        s << where << ": face " << f << " is (" << soup.faces[f][0] << ' ' << soup.faces[f][1] << ' ' << soup.faces[f][2]
-          << ") but in the reference it is (" << ref.faces[f][0] << ' ' << ref.faces[f][1] << ' ' << ref.faces[f][2]
-          << "): poses must share the reference's face list";
-        throw Input_error(s.str());
-      }
+    internal::check_same_connectivity(ref, files[0], soup, what(i) + " (" + files[i] + ")");
     set.add_pose(std::move(soup.points), files[i]);
   }
   return set;
 }
+
+
+/// \ingroup PkgDAQMRef
+/// A `PoseRange` that reads pose i from its file at every visit, validated
+/// like `read_pose_set()`: memory holds the reference and one pose, whatever
+/// the number of frames (multi-pass combiners read the files once per pass).
+template <typename Point = CGAL::Epick::Point_3>
+class Pose_file_sequence {
+public:
+  using Mesh = CGAL::Surface_mesh<Point>;
+  using Pose_point_map = typename Pose_set<Point>::Pose_point_map;
+
+  explicit Pose_file_sequence(const std::vector<std::string>& pose_arguments)
+      : m_files(expand_pose_arguments(pose_arguments)),
+        m_reference_soup(internal::read_soup<Point>(m_files[0], "reference pose 0")),
+        m_reference(internal::reference_mesh_from_soup(m_reference_soup, "reference pose 0 (" + m_files[0] + ")"), m_files[0]) {}
+
+  std::size_t number_of_poses() const { return m_files.size(); }
+  const std::string& pose_name(std::size_t i) const { return m_files[i]; }
+  const Mesh& reference_mesh() const { return m_reference.reference_mesh(); }
+  Mesh& reference_mesh() { return m_reference.reference_mesh(); }
+
+  template <typename F>
+  void visit_pose(std::size_t i, F&& f) const {
+    if (i == 0) return f(m_reference.pose_point_map(0));
+    const std::string what = "pose " + std::to_string(i);
+    internal::Polygon_soup<Point> soup = internal::read_soup<Point>(m_files[i], what);
+    internal::check_same_connectivity(m_reference_soup, m_files[0], soup, what + " (" + m_files[i] + ")");
+    m_buffer = std::move(soup.points);
+    f(Pose_point_map{&m_buffer});
+  }
+
+private:
+  std::vector<std::string> m_files;
+  internal::Polygon_soup<Point> m_reference_soup;
+  Pose_set<Point> m_reference;
+  mutable std::vector<Point> m_buffer;
+};
 
 } // namespace Deformation_aware_quad_meshing
 } // namespace CGAL

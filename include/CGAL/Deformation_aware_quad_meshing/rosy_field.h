@@ -14,22 +14,6 @@
 namespace CGAL {
 namespace Deformation_aware_quad_meshing {
 
-namespace internal_np {
-struct guidance_weight_t {};
-struct boundary_alignment_t {};
-} // namespace internal_np
-namespace parameters {
-/// Weight of the guidance alignment term relative to smoothness (default 1).
-template <typename T, typename Base = CGAL::parameters::Default_named_parameters>
-CGAL::Named_function_parameters<T, internal_np::guidance_weight_t, Base> guidance_weight(const T& v, const Base& b = Base()) {
-  return CGAL::Named_function_parameters<T, internal_np::guidance_weight_t, Base>(v, b);
-}
-/// Align the cross field to boundary tangents (default true).
-template <typename T, typename Base = CGAL::parameters::Default_named_parameters>
-CGAL::Named_function_parameters<T, internal_np::boundary_alignment_t, Base> boundary_alignment(const T& v, const Base& b = Base()) {
-  return CGAL::Named_function_parameters<T, internal_np::boundary_alignment_t, Base>(v, b);
-}
-} // namespace parameters
 
 /// \ingroup PkgDAQMRef
 /// A singularity of the cross field: a face of the reference mesh and its
@@ -237,13 +221,7 @@ Hierarchy_level finest_level(const Domain& d, FaceMetricMap face_metric, FaceGui
         }
       }
     }
-  l.offsets.assign(1, 0);
-  for (auto& a : adj) {
-    std::sort(a.begin(), a.end());
-    a.erase(std::unique(a.begin(), a.end()), a.end());
-    l.neighbours.insert(l.neighbours.end(), a.begin(), a.end());
-    l.offsets.push_back(l.neighbours.size());
-  }
+  set_adjacency(l, adj);
   for (std::size_t v = 0; v < nv; ++v) {
     l.fine.push_back({std::int64_t(v), -1});
     for (Eigen::Vector3d& t : boundary_tangent[v]) {
@@ -276,7 +254,7 @@ Cross_field_report compute_cross_field(const TriangleMesh& mesh, FaceMetricMap f
                                        const NamedParameters& np = CGAL::parameters::default_values()) {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
-  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point), get_const_property_map(CGAL::vertex_point, mesh));
+  auto vpm = internal::reference_point_map(mesh, np);
   const int threads = internal::choose(np, internal_np::number_of_threads_t{}, 0);
   const int iterations = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 20);
   const double guidance_weight = internal::choose(np, internal_np::guidance_weight_t{}, 1.);

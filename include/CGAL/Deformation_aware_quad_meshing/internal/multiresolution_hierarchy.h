@@ -62,6 +62,18 @@ struct Hierarchy_level {
   std::size_t size() const { return position.size(); }
 };
 
+/// Sorted, deduplicated adjacency lists into the level's CSR arrays.
+inline void set_adjacency(Hierarchy_level& l, std::vector<std::vector<std::uint32_t>>& adj) {
+  l.offsets.assign(1, 0);
+  l.neighbours.clear();
+  for (auto& a : adj) {
+    std::sort(a.begin(), a.end());
+    a.erase(std::unique(a.begin(), a.end()), a.end());
+    l.neighbours.insert(l.neighbours.end(), a.begin(), a.end());
+    l.offsets.push_back(l.neighbours.size());
+  }
+}
+
 /// Greedy colouring in index order: deterministic, and vertices of one colour
 /// share no edge, so a colour can be updated in parallel.
 inline void colour_level(Hierarchy_level& l) {
@@ -136,13 +148,7 @@ inline Hierarchy_level coarsen(const Hierarchy_level& f) {
       const auto a = std::uint32_t(to_coarse[i]), b = std::uint32_t(to_coarse[f.neighbours[k]]);
       if (a != b) adj[a].push_back(b);
     }
-  l.offsets.assign(1, 0);
-  for (auto& a : adj) {
-    std::sort(a.begin(), a.end());
-    a.erase(std::unique(a.begin(), a.end()), a.end());
-    l.neighbours.insert(l.neighbours.end(), a.begin(), a.end());
-    l.offsets.push_back(l.neighbours.size());
-  }
+  set_adjacency(l, adj);
   colour_level(l);
   return l;
 }
