@@ -139,17 +139,17 @@ void add_metric_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("metric", "Combine the pose metrics on pose 0 into an extremal metric and an "
                                            "orientation guidance field (paper sections 4 and 5)");
   cmd->add_option("poses", o->poses, "Pose files (pose 0 first), a folder of them, or a .txt list")->required();
-  cmd->add_option("--metric", o->metric, "Pose metric")->check(CLI::IsMember({"euclidean", "uniform", "shape", "shape-squared"}));
-  cmd->add_option("--combine", o->combine, "Combiner")->check(CLI::IsMember({"reference", "average", "max", "exact-max", "min", "blend"}));
-  cmd->add_option("--guidance", o->guidance, "Orientation guidance")->check(CLI::IsMember({"curvature", "stretch", "none"}));
+  cmd->add_option("--metric", o->metric, "Pose metric")->capture_default_str()->check(CLI::IsMember({"euclidean", "uniform", "shape", "shape-squared"}));
+  cmd->add_option("--combine", o->combine, "Combiner")->capture_default_str()->check(CLI::IsMember({"reference", "average", "max", "exact-max", "min", "blend"}));
+  cmd->add_option("--guidance", o->guidance, "Orientation guidance")->capture_default_str()->check(CLI::IsMember({"curvature", "stretch", "none"}));
   cmd->add_flag("--conservative", o->conservative, "Scale the approximate maximum so that it dominates every pose metric");
-  cmd->add_option("--regularization", o->regularization, "epsilon of the curvature metrics, relative to the mesh scale")->check(CLI::PositiveNumber);
-  cmd->add_option("--uniform-scale", o->uniform_scale, "s of the uniform metric s*I")->check(CLI::PositiveNumber);
-  cmd->add_option("--blend", o->blend, "Weight of the maximum in the blend combiner")->check(CLI::Range(0., 1.));
-  cmd->add_option("--salient-threshold", o->salient, "Binary salient curvature filter threshold (0: continuous weights)");
+  cmd->add_option("--regularization", o->regularization, "epsilon of the curvature metrics, relative to the mesh scale")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--uniform-scale", o->uniform_scale, "s of the uniform metric s*I")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--blend", o->blend, "Weight of the maximum in the blend combiner")->capture_default_str()->check(CLI::Range(0., 1.));
+  cmd->add_option("--salient-threshold", o->salient, "Binary salient curvature filter threshold (0: continuous weights)")->capture_default_str();
   cmd->add_option("--out", o->out, "Field file (PLY) with per-face g_xx..g_zz and d_x d_y d_z d_w");
   cmd->add_option("--report", o->report, "JSON report");
-  cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")->capture_default_str()->check(CLI::NonNegativeNumber);
   cmd->add_flag("--quiet", o->quiet, "No progress line");
   cmd->add_flag("--stream", o->stream, "Read each pose from its file when needed instead of loading all (for long animations)");
   cmd->callback([o] { run_metric(*o); });

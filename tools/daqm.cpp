@@ -17,8 +17,8 @@ void add_example_poses_command(CLI::App& app) {
   auto poses = std::make_shared<std::size_t>(4);
   auto bend = std::make_shared<double>(DAQM::Arm_example().max_bend_degrees);
   cmd->add_option("--out", *out, "Output folder (files 0000.obj, 0001.obj, ...)")->required();
-  cmd->add_option("--poses", *poses, "Number of poses, including the straight reference")->check(CLI::Range(1, 10000));
-  cmd->add_option("--bend", *bend, "Elbow angle of the last pose, degrees")->check(CLI::Range(0., 170.));
+  cmd->add_option("--poses", *poses, "Number of poses, including the straight reference")->capture_default_str()->check(CLI::Range(1, 10000));
+  cmd->add_option("--bend", *bend, "Elbow angle of the last pose, degrees")->capture_default_str()->check(CLI::Range(0., 170.));
   cmd->callback([=] {
     DAQM::Arm_example a;
     a.max_bend_degrees = *bend;
