@@ -1,7 +1,9 @@
 // Metric-aware cross field (section 6.1) on analytic cases.
 #include "test_meshes.h"
 
-#include <CGAL/Deformation_aware_quad_meshing/rosy_field.h>
+#include <CGAL/Deformation_aware_quad_meshing/position_field.h>
+
+#include <set>
 
 using namespace daqm_test;
 
@@ -148,4 +150,40 @@ TEST(CrossField, SharedDataEuclideanHasNoNaNAndEnergyDecreases) {
     for (Vertex v : mesh.vertices()) ASSERT_TRUE(maps.cross[v].allFinite()) << set;
     for (std::size_t k = 0; k < r.levels; ++k) EXPECT_LE(r.energy_after[k], r.energy_before[k] + 1e-9) << set << " level " << k;
   }
+}
+
+TEST(PositionField, PlaneWithAnisotropicMetricGivesAConsistentOblongLattice) {
+  Mesh mesh = make_plane(40);
+  Cross_maps maps(mesh);
+  const Eigen::Matrix3d g = Eigen::Vector3d(4., 1., 0.).asDiagonal();
+  maps.set_metric(mesh, g);
+  DAQM::compute_cross_field(mesh, maps.metric, maps.guidance, maps.cross);
+  auto q = mesh.add_property_map<Vertex, Eigen::Vector3d>("v:q", Eigen::Vector3d::Zero()).first;
+  const double cells = 200.;
+  const auto r = DAQM::compute_position_field(mesh, maps.metric, maps.guidance, maps.cross, q, cells);
+  const double h = r.lattice_scale;
+  EXPECT_NEAR(h, std::sqrt(2. / cells), 1e-9);  // g-area of the unit square is sqrt(det g) = 2
+  // World lattice steps: h |o| along x and h |o_perp| along y, i.e. 1/2 and 1 times the target.
+  const Eigen::Matrix2d S = Eigen::Vector2d(2., 1.).asDiagonal();  // sqrt(g) in the plane
+  auto perp = [&](const Eigen::Vector3d& o) {
+    const Eigen::Vector2d u = S * o.head<2>();
+    const Eigen::Vector2d p = S.inverse() * Eigen::Vector2d(-u.y(), u.x());
+    return Eigen::Vector3d(p.x(), p.y(), 0.);
+  };
+  std::size_t inconsistent = 0, edges = 0;
+  for (Vertex v : mesh.vertices()) {
+    const Eigen::Vector3d o = maps.cross[v];
+    const bool along_x = std::abs(o.x()) > std::abs(o.y());
+    EXPECT_NEAR((h * o).norm(), along_x ? 0.5 * h : h, 0.05 * h);
+    EXPECT_LT((q[v] - eig(mesh.point(v))).norm(), h);  // its lattice point stays near the vertex
+    // Neighbouring lattice points differ by an integer combination of the local lattice vectors.
+    Eigen::Matrix2d B;
+    B << h * o.head<2>(), h * perp(o).head<2>();
+    for (Vertex w : vertices_around_target(mesh.halfedge(v), mesh)) {
+      const Eigen::Vector2d c = B.inverse() * (q[w] - q[v]).head<2>();
+      ++edges;
+      if ((c - c.array().round().matrix()).cwiseAbs().maxCoeff() > 0.1) ++inconsistent;
+    }
+  }
+  EXPECT_LE(inconsistent, edges / 50) << inconsistent << " of " << edges << " edges";
 }

@@ -15,6 +15,7 @@
 #include <CGAL/Deformation_aware_quad_meshing/field_io.h>
 #include <CGAL/Deformation_aware_quad_meshing/runtime_selection.h>
 #include <CGAL/Deformation_aware_quad_meshing/rosy_field.h>
+#include <CGAL/Deformation_aware_quad_meshing/position_field.h>
 #include <CGAL/Deformation_aware_quad_meshing/example_poses.h>
 
 #endif
