@@ -49,13 +49,14 @@ public:
       m_frames.emplace_back(l.position[i], l.normal[i], cross[i], quarter_turn(rv, cross[i]), h);
     }
   }
-  std::vector<Eigen::Vector3d> q;
+  /// One world lattice point per vertex.
+  std::vector<Eigen::Vector3d> state;
 
   /// Neighbour j's lattice point seen from i: projected to i's plane and moved
   /// by the lattice translation that brings it closest to q_i.
   Eigen::Vector3d compatible(std::size_t i, std::size_t j) const {
-    const Eigen::Vector3d qj = m_frames[i].project(q[j]);
-    return qj + m_frames[i].translation(qj, q[i]);
+    const Eigen::Vector3d qj = m_frames[i].project(state[j]);
+    return qj + m_frames[i].translation(qj, state[i]);
   }
   void update(std::size_t i) {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -67,21 +68,19 @@ public:
     if (w == 0.) return;
     const Eigen::Vector3d avg = m_frames[i].project(sum / w);
     // Stay at the lattice point nearest to the vertex: offsets are what matters.
-    q[i] = avg + m_frames[i].translation(avg, m_l.position[i]);
+    state[i] = avg + m_frames[i].translation(avg, m_l.position[i]);
   }
   void smooth(int iterations, int threads) {
-    for (int it = 0; it < iterations; ++it)
-      for (const auto& colour : m_l.colours)
-        parallel_for_each_index(colour.size(), threads, [&](std::size_t k) { update(colour[k]); }, 512);
+    gauss_seidel(m_l, iterations, threads, [&](std::size_t v) { update(v); });
   }
-  void init() { q = m_l.position; }
+  void init() { state = m_l.position; }
   void prolong(const Hierarchy_level& coarse, const std::vector<Eigen::Vector3d>& coarse_q) {
-    q.assign(m_l.size(), Eigen::Vector3d::Zero());
+    state.assign(m_l.size(), Eigen::Vector3d::Zero());
     for (std::size_t c = 0; c < coarse.size(); ++c)
       for (std::int64_t f : coarse.fine[c])
         if (f >= 0) {
           const Eigen::Vector3d p = m_frames[f].project(coarse_q[c]);
-          q[f] = p + m_frames[f].translation(p, m_l.position[f]);
+          state[f] = p + m_frames[f].translation(p, m_l.position[f]);
         }
   }
   const Lattice_frame& frame(std::size_t i) const { return m_frames[i]; }
@@ -143,18 +142,15 @@ Position_field_report compute_position_field(const TriangleMesh& mesh, FaceMetri
       cross[k][c] = internal::from_whitened(rv, std::arg(internal::whitened(rv, R * cross[k - 1][f])));
     }
   }
-  std::vector<Eigen::Vector3d> previous;
   internal::with_threads(threads, [&] {
-    for (std::size_t k = levels.size(); k-- > 0;) {
-      internal::Position_solver solver(levels[k], cross[k], report.lattice_scale);
-      if (k + 1 == levels.size()) solver.init();
-      else solver.prolong(levels[k + 1], previous);
-      solver.smooth(iterations, threads);
-      if (k == 0) {
-        for (std::size_t v = 0; v < domain.number_of_vertices(); ++v) put(vertex_position_map, domain.vertices[v], solver.q[v]);
-      }
-      previous = std::move(solver.q);
-    }
+    internal::coarse_to_fine(
+        levels, iterations, threads,
+        [&](std::size_t k) { return internal::Position_solver(levels[k], cross[k], report.lattice_scale); },
+        [&](std::size_t k, internal::Position_solver& solver) {
+          if (k == 0)
+            for (std::size_t v = 0; v < domain.number_of_vertices(); ++v) put(vertex_position_map, domain.vertices[v], solver.state[v]);
+        },
+        [](std::size_t, internal::Position_solver&) {});
   });
   return report;
 }

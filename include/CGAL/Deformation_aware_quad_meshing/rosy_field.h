@@ -73,17 +73,19 @@ inline std::complex<double> pow4(std::complex<double> z) { z *= z; return z * z;
 
 class Rosy_solver {
 public:
-  Rosy_solver(const Hierarchy_level& l, const std::vector<Boundary_tangents>* boundary_tangent, double guidance_weight)
-      : m_l(l), m_boundary(boundary_tangent), m_guidance_weight(guidance_weight) {
+  Rosy_solver(const Hierarchy_level& l, const std::vector<Boundary_tangents>* boundary_tangent, double guidance_weight,
+              std::uint64_t seed)
+      : m_l(l), m_boundary(boundary_tangent), m_guidance_weight(guidance_weight), m_seed(seed) {
     m_v.resize(l.size());
     for (std::size_t i = 0; i < l.size(); ++i) m_v[i] = rosy_vertex(l.normal[i], l.metric[i]);
   }
-  std::vector<Eigen::Vector3d> o;
+  /// One g-unit world vector per vertex: the cross representative.
+  std::vector<Eigen::Vector3d> state;
 
   /// Neighbour j's cross as a 4-RoSy representation vector in i's whitened space.
   std::complex<double> neighbour_term(std::size_t i, std::size_t j) const {
     const Eigen::Matrix3d R = rotation_between_normals(m_l.normal[j], m_l.normal[i]);
-    const Eigen::Vector3d a = R * o[j], b = R * quarter_turn(m_v[j], o[j]);
+    const Eigen::Vector3d a = R * state[j], b = R * quarter_turn(m_v[j], state[j]);
     return 0.5 * (pow4(whitened(m_v[i], a)) + pow4(whitened(m_v[i], b)));
   }
 
@@ -99,41 +101,39 @@ public:
       for (const Eigen::Vector3d& t : (*m_boundary)[i])
         if (t.squaredNorm() > 0.) z += w * pow4(whitened(m_v[i], t));
     }
-    if (std::abs(z) > 0.) o[i] = from_whitened(m_v[i], std::arg(z) / 4.);
+    if (std::abs(z) > 0.) state[i] = from_whitened(m_v[i], std::arg(z) / 4.);
   }
 
   void smooth(int iterations, int threads) {
-    for (int it = 0; it < iterations; ++it)
-      for (const auto& colour : m_l.colours)
-        parallel_for_each_index(colour.size(), threads, [&](std::size_t k) { update(colour[k]); }, 512);
+    gauss_seidel(m_l, iterations, threads, [&](std::size_t v) { update(v); });
   }
 
   /// Sum over edges of 1 - Re(z_i conj(neighbour term)), in [0, 2] per edge.
   double energy() const {
     double e = 0.;
     for (std::size_t i = 0; i < m_l.size(); ++i) {
-      const std::complex<double> zi = pow4(whitened(m_v[i], o[i]));
+      const std::complex<double> zi = pow4(whitened(m_v[i], state[i]));
       for (std::size_t k = m_l.offsets[i]; k < m_l.offsets[i + 1]; ++k)
         if (m_l.neighbours[k] > i) e += 1. - std::real(zi * std::conj(neighbour_term(i, m_l.neighbours[k])));
     }
     return e;
   }
 
-  void random_init(std::uint64_t seed) {
-    std::mt19937_64 rng(seed);
+  void init() {
+    std::mt19937_64 rng(m_seed);
     std::uniform_real_distribution<double> angle(0., 6.283185307179586);
-    o.resize(m_l.size());
-    for (std::size_t i = 0; i < m_l.size(); ++i) o[i] = from_whitened(m_v[i], angle(rng));
+    state.resize(m_l.size());
+    for (std::size_t i = 0; i < m_l.size(); ++i) state[i] = from_whitened(m_v[i], angle(rng));
   }
   /// From the coarser level's solution: project the parent's vector into this plane, g-normalise.
   void prolong(const Hierarchy_level& coarse, const std::vector<Eigen::Vector3d>& coarse_o) {
-    o.assign(m_l.size(), Eigen::Vector3d::Zero());
+    state.assign(m_l.size(), Eigen::Vector3d::Zero());
     for (std::size_t c = 0; c < coarse.size(); ++c)
       for (std::int64_t f : coarse.fine[c]) {
         if (f < 0) continue;
         const Eigen::Matrix3d R = rotation_between_normals(coarse.normal[c], m_l.normal[f]);
         const std::complex<double> u = whitened(m_v[f], R * coarse_o[c]);
-        o[f] = from_whitened(m_v[f], std::arg(u));
+        state[f] = from_whitened(m_v[f], std::arg(u));
       }
   }
 
@@ -141,10 +141,10 @@ public:
   /// member l of i matches member l + k of j transported to i.
   int period_jump(std::size_t i, std::size_t j) const {
     const Eigen::Matrix3d R = rotation_between_normals(m_l.normal[j], m_l.normal[i]);
-    const Eigen::Vector3d oj = R * o[j], pj = R * quarter_turn(m_v[j], o[j]);
+    const Eigen::Vector3d oj = R * state[j], pj = R * quarter_turn(m_v[j], state[j]);
     const std::complex<double> V[4] = {whitened(m_v[i], oj), whitened(m_v[i], pj), -whitened(m_v[i], oj),
                                        -whitened(m_v[i], pj)};
-    const std::complex<double> u = whitened(m_v[i], o[i]), U[2] = {u, u * std::complex<double>(0., 1.)};
+    const std::complex<double> u = whitened(m_v[i], state[i]), U[2] = {u, u * std::complex<double>(0., 1.)};
     int best = 0;
     double best_sum = 1e300;
     for (int k = 0; k < 4; ++k) {
@@ -160,6 +160,7 @@ private:
   std::vector<Rosy_vertex> m_v;
   const std::vector<Boundary_tangents>* m_boundary;
   double m_guidance_weight;
+  std::uint64_t m_seed;
 };
 
 /// Finest level from the reference mesh and the face metric and guidance maps:
@@ -286,28 +287,26 @@ Cross_field_report compute_cross_field(const TriangleMesh& mesh, FaceMetricMap f
   for (const auto& l : levels) report.level_sizes.push_back(l.size());
   report.energy_before.assign(levels.size(), 0.);
   report.energy_after.assign(levels.size(), 0.);
-  std::vector<Eigen::Vector3d> previous;
   internal::with_threads(threads, [&] {
-    for (std::size_t k = levels.size(); k-- > 0;) {
-      internal::Rosy_solver solver(levels[k], align_boundary ? &tangents[k] : nullptr, guidance_weight);
-      if (k + 1 == levels.size()) solver.random_init(seed);
-      else solver.prolong(levels[k + 1], previous);
-      report.energy_before[k] = solver.energy();
-      solver.smooth(iterations, threads);
-      report.energy_after[k] = solver.energy();
-      if (k == 0) {
-        for (std::size_t f = 0; f < domain.number_of_faces(); ++f) {
-          const auto& t = domain.triangles[f];
-          const int s = (solver.period_jump(t[0], t[1]) + solver.period_jump(t[1], t[2]) + solver.period_jump(t[2], t[0])) % 4;
-          if (s == 0) continue;
-          const int q = s == 1 ? 1 : s == 3 ? -1 : 2;
-          report.singularities.push_back({f, q});
-          report.index_sum_quarters += q;
-        }
-        for (std::size_t v = 0; v < domain.number_of_vertices(); ++v) put(vertex_cross_map, domain.vertices[v], solver.o[v]);
-      }
-      previous = std::move(solver.o);
-    }
+    internal::coarse_to_fine(
+        levels, iterations, threads,
+        [&](std::size_t k) {
+          return internal::Rosy_solver(levels[k], align_boundary ? &tangents[k] : nullptr, guidance_weight, seed);
+        },
+        [&](std::size_t k, internal::Rosy_solver& solver) {
+          report.energy_after[k] = solver.energy();
+          if (k != 0) return;
+          for (std::size_t f = 0; f < domain.number_of_faces(); ++f) {
+            const auto& t = domain.triangles[f];
+            const int s = (solver.period_jump(t[0], t[1]) + solver.period_jump(t[1], t[2]) + solver.period_jump(t[2], t[0])) % 4;
+            if (s == 0) continue;
+            const int q = s == 1 ? 1 : s == 3 ? -1 : 2;
+            report.singularities.push_back({f, q});
+            report.index_sum_quarters += q;
+          }
+          for (std::size_t v = 0; v < domain.number_of_vertices(); ++v) put(vertex_cross_map, domain.vertices[v], solver.state[v]);
+        },
+        [&](std::size_t k, internal::Rosy_solver& solver) { report.energy_before[k] = solver.energy(); });
   });
   return report;
 }

@@ -3,6 +3,7 @@
 #define CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTERNAL_MULTIRESOLUTION_HIERARCHY_H
 
 #include <CGAL/Deformation_aware_quad_meshing/orientation_guidance.h>
+#include <CGAL/Deformation_aware_quad_meshing/internal/parallel.h>
 #include <CGAL/Deformation_aware_quad_meshing/tangent_tensor.h>
 
 #include <algorithm>
@@ -151,6 +152,34 @@ inline Hierarchy_level coarsen(const Hierarchy_level& f) {
   set_adjacency(l, adj);
   colour_level(l);
   return l;
+}
+
+/// `iterations` Gauss-Seidel sweeps of update(v) over the level, one colour
+/// at a time, each colour in parallel.
+template <typename Update>
+void gauss_seidel(const Hierarchy_level& l, int iterations, int threads, const Update& update) {
+  for (int it = 0; it < iterations; ++it)
+    for (const auto& colour : l.colours)
+      parallel_for_each_index(colour.size(), threads, [&](std::size_t k) { update(colour[k]); }, 512);
+}
+
+/// Coarse-to-fine solve: make_solver(k) builds the solver of level k, which
+/// starts with init() on the coarsest level and prolong(coarser level, its
+/// state) elsewhere, is shown to before(k, solver), smoothed, then handed to
+/// finish(k, solver); its `state` vector seeds the next finer level.
+template <typename MakeSolver, typename Finish, typename Before>
+void coarse_to_fine(const std::vector<Hierarchy_level>& levels, int iterations, int threads,
+                    const MakeSolver& make_solver, const Finish& finish, const Before& before) {
+  std::vector<Eigen::Vector3d> previous;
+  for (std::size_t k = levels.size(); k-- > 0;) {
+    auto solver = make_solver(k);
+    if (k + 1 == levels.size()) solver.init();
+    else solver.prolong(levels[k + 1], previous);
+    before(k, solver);
+    solver.smooth(iterations, threads);
+    finish(k, solver);
+    previous = std::move(solver.state);
+  }
 }
 
 /// The levels, finest first, down to a few vertices per component.
