@@ -238,14 +238,7 @@ template <typename TriangleMesh, typename FaceMetricMap,
 double metric_complexity(const TriangleMesh& mesh, FaceMetricMap face_metric_map,
                          const NamedParameters& np = CGAL::parameters::default_values()) {
   auto vpm = internal::reference_point_map(mesh, np);
-  const internal::Triangle_domain<TriangleMesh> d(mesh, vpm);
-  double sum = 0.;
-  for (std::size_t f = 0; f < d.number_of_faces(); ++f) {
-    if (d.degenerate[f]) continue;
-    const double det = d.frames[f].local(Eigen::Matrix3d(get(face_metric_map, d.faces[f]))).determinant();
-    sum += d.areas[f] * std::sqrt(std::max(det, 0.));
-  }
-  return sum;
+  return internal::g_area(internal::Triangle_domain<TriangleMesh>(mesh, vpm), face_metric_map);
 }
 
 /// \ingroup PkgDAQMRef

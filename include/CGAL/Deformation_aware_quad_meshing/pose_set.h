@@ -24,6 +24,16 @@ struct Input_error : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+namespace internal {
+/// Index of the first point with a non-finite coordinate, or points.size().
+template <typename Point>
+std::size_t first_non_finite(const std::vector<Point>& points) {
+  for (std::size_t v = 0; v < points.size(); ++v)
+    if (!std::isfinite(points[v].x()) || !std::isfinite(points[v].y()) || !std::isfinite(points[v].z())) return v;
+  return points.size();
+}
+} // namespace internal
+
 /// \ingroup PkgDAQMRef
 /// A reference triangle mesh (pose 0) and the vertex positions of every pose,
 /// all with the reference connectivity. Models the `PoseRange` concept: pose
@@ -60,9 +70,8 @@ public:
     if (positions.size() != m_positions.front().size())
       throw Input_error(name + ": " + std::to_string(positions.size()) + " vertices, the reference has " +
                         std::to_string(m_positions.front().size()));
-    for (std::size_t v = 0; v < positions.size(); ++v)
-      if (!std::isfinite(positions[v].x()) || !std::isfinite(positions[v].y()) || !std::isfinite(positions[v].z()))
-        throw Input_error(name + ": vertex " + std::to_string(v) + " has a non-finite coordinate");
+    const std::size_t v = internal::first_non_finite(positions);
+    if (v < positions.size()) throw Input_error(name + ": vertex " + std::to_string(v) + " has a non-finite coordinate");
     m_positions.push_back(std::move(positions));
     m_names.push_back(std::move(name));
   }
@@ -116,11 +125,9 @@ Polygon_soup<Point> read_soup(const std::string& file, const std::string& what) 
     throw Input_error(what + " (" + file + "): cannot be read as OFF, OBJ or PLY (unknown extension or malformed file)");
   }
   if (soup.faces.empty()) throw Input_error(what + " (" + file + "): contains no faces");
-  for (std::size_t v = 0; v < soup.points.size(); ++v) {
-    const Point& p = soup.points[v];
-    if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
-      throw Input_error(what + " (" + file + "): vertex " + std::to_string(v) + " has a non-finite coordinate");
-  }
+  const std::size_t v = first_non_finite(soup.points);
+  if (v < soup.points.size())
+    throw Input_error(what + " (" + file + "): vertex " + std::to_string(v) + " has a non-finite coordinate");
   for (std::size_t f = 0; f < soup.faces.size(); ++f) {
     const auto& face = soup.faces[f];
     if (face.size() != 3)

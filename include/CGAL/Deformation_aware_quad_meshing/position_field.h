@@ -121,12 +121,8 @@ Position_field_report compute_position_field(const TriangleMesh& mesh, FaceMetri
   std::vector<internal::Boundary_tangents> boundary;
   std::vector<internal::Hierarchy_level> levels =
       internal::build_hierarchy(internal::finest_level(domain, face_metric_map, face_guidance_map, boundary));
-  double g_area = 0.;
-  for (std::size_t f = 0; f < domain.number_of_faces(); ++f)
-    if (!domain.degenerate[f])
-      g_area += domain.areas[f] * std::sqrt(std::max(0., domain.frames[f].local(Eigen::Matrix3d(get(face_metric_map, domain.faces[f]))).determinant()));
   Position_field_report report;
-  report.lattice_scale = std::sqrt(g_area / number_of_faces);
+  report.lattice_scale = std::sqrt(internal::g_area(domain, face_metric_map) / number_of_faces);
   report.levels = levels.size();
 
   // Crosses of the coarse levels: a fine child's cross, projected and g-normalised.

@@ -175,6 +175,19 @@ private:
   }
 };
 
+/// Integral of sqrt(det g) dA over the non-degenerate faces: the g-area of a
+/// face map of world tangent tensors.
+template <typename Domain, typename FaceMetricMap>
+double g_area(const Domain& d, FaceMetricMap face_metric_map) {
+  double sum = 0.;
+  for (std::size_t f = 0; f < d.number_of_faces(); ++f) {
+    if (d.degenerate[f]) continue;
+    const double det = d.frames[f].local(Eigen::Matrix3d(get(face_metric_map, d.faces[f]))).determinant();
+    sum += d.areas[f] * std::sqrt(std::max(det, 0.));
+  }
+  return sum;
+}
+
 } // namespace internal
 } // namespace Deformation_aware_quad_meshing
 } // namespace CGAL
