@@ -28,6 +28,11 @@ DAQM_PARAMETER_TAG(guidance_salient_threshold)
 DAQM_PARAMETER_TAG(pullback_cache_bytes)
 DAQM_PARAMETER_TAG(guidance_weight)
 DAQM_PARAMETER_TAG(boundary_alignment)
+DAQM_PARAMETER_TAG(pose_metric)
+DAQM_PARAMETER_TAG(extremal_combiner)
+DAQM_PARAMETER_TAG(orientation_guidance)
+DAQM_PARAMETER_TAG(number_of_output_faces)
+DAQM_PARAMETER_TAG(quad_dominant)
 #undef DAQM_PARAMETER_TAG
 } // namespace internal_np
 
@@ -65,6 +70,16 @@ DAQM_PARAMETER_FUNCTION(pullback_cache_bytes)
 DAQM_PARAMETER_FUNCTION(guidance_weight)
 /// Align the cross field to boundary edges (default true).
 DAQM_PARAMETER_FUNCTION(boundary_alignment)
+/// The `PoseMetric` of `quadrangulate_poses()` (default `Euclidean_metric`).
+DAQM_PARAMETER_FUNCTION(pose_metric)
+/// The `ExtremalCombiner` of `quadrangulate_poses()` (default `Approximate_maximum_combiner`).
+DAQM_PARAMETER_FUNCTION(extremal_combiner)
+/// The `GuidanceField` of `quadrangulate_poses()` (default `Curvature_guidance`).
+DAQM_PARAMETER_FUNCTION(orientation_guidance)
+/// Faces of the final quad mesh wanted by `quadrangulate_poses()` (default 1000).
+DAQM_PARAMETER_FUNCTION(number_of_output_faces)
+/// Output the quad-dominant mesh instead of its pure-quad subdivision (default false).
+DAQM_PARAMETER_FUNCTION(quad_dominant)
 #undef DAQM_PARAMETER_FUNCTION
 } // namespace parameters
 

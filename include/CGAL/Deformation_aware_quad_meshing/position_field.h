@@ -11,6 +11,9 @@ namespace Deformation_aware_quad_meshing {
 struct Position_field_report {
   double lattice_scale = 0.;  ///< h: lattice edge length in the metric
   std::size_t levels = 0;
+  /// Faces of the reference mesh around which the integer lattice offsets do
+  /// not sum to zero (Instant Meshes' position singularities).
+  std::vector<std::size_t> singular_faces;
 };
 
 namespace internal {
@@ -39,16 +42,34 @@ struct Lattice_frame {
     return basis * Eigen::Vector2d(std::round(c.x()), std::round(c.y()));
   }
   Eigen::Vector2d coordinates(const Eigen::Vector3d& d) const { return inverse * d; }
+  /// Integer lattice offset from this vertex's lattice point q to another
+  /// lattice point seen in this plane.
+  Eigen::Vector2i offset(const Eigen::Vector3d& q, const Eigen::Vector3d& other) const {
+    const Eigen::Vector2d c = inverse * (project(other) - q);
+    return {int(std::lround(c.x())), int(std::lround(c.y()))};
+  }
 };
+
+/// Whether two boundary tangents make a corner (the position is then pinned).
+inline bool is_corner(const Boundary_tangents& t) {
+  return t[0].squaredNorm() > 0. && t[1].squaredNorm() > 0. && std::abs(t[0].dot(t[1])) < 0.7;
+}
+
+/// Lattice frames of a level: the local lattice of every vertex.
+inline std::vector<Lattice_frame> lattice_frames(const Hierarchy_level& l, const std::vector<Eigen::Vector3d>& cross,
+                                                 double h) {
+  std::vector<Lattice_frame> frames;
+  frames.reserve(l.size());
+  for (std::size_t i = 0; i < l.size(); ++i)
+    frames.emplace_back(l.position[i], l.normal[i], cross[i], quarter_turn(rosy_vertex(l.normal[i], l.metric[i]), cross[i]), h);
+  return frames;
+}
 
 class Position_solver {
 public:
-  Position_solver(const Hierarchy_level& l, const std::vector<Eigen::Vector3d>& cross, double h) : m_l(l) {
-    for (std::size_t i = 0; i < l.size(); ++i) {
-      const Rosy_vertex rv = rosy_vertex(l.normal[i], l.metric[i]);
-      m_frames.emplace_back(l.position[i], l.normal[i], cross[i], quarter_turn(rv, cross[i]), h);
-    }
-  }
+  Position_solver(const Hierarchy_level& l, const std::vector<Eigen::Vector3d>& cross, double h,
+                  const std::vector<Boundary_tangents>* boundary_tangent)
+      : m_l(l), m_boundary(boundary_tangent), m_frames(lattice_frames(l, cross, h)) {}
   /// One world lattice point per vertex.
   std::vector<Eigen::Vector3d> state;
 
@@ -66,7 +87,15 @@ public:
       w += 1.;
     }
     if (w == 0.) return;
-    const Eigen::Vector3d avg = m_frames[i].project(sum / w);
+    Eigen::Vector3d avg = m_frames[i].project(sum / w);
+    if (m_boundary && m_l.boundary[i]) {
+      // A lattice line runs along the boundary (Instant Meshes' boundary
+      // constraint): the point slides on the boundary line, corners are pinned.
+      const Boundary_tangents& t = (*m_boundary)[i];
+      const Eigen::Vector3d& p = m_l.position[i];
+      if (is_corner(t)) avg = p;
+      else if (t[0].squaredNorm() > 0.) avg = p + t[0].dot(avg - p) * t[0];
+    }
     // Stay at the lattice point nearest to the vertex: offsets are what matters.
     state[i] = avg + m_frames[i].translation(avg, m_l.position[i]);
   }
@@ -87,8 +116,50 @@ public:
 
 private:
   const Hierarchy_level& m_l;
+  const std::vector<Boundary_tangents>* m_boundary;
   std::vector<Lattice_frame> m_frames;
 };
+
+/// The position field on the finest level for the fine cross field and lattice
+/// scale h (coarse levels take a fine child's cross, projected and g-normalised).
+template <typename TriangleMesh>
+Position_field_report solve_position_field(const Field_problem<TriangleMesh>& p, const std::vector<Eigen::Vector3d>& fine_cross,
+                                           double h, int iterations, int threads, bool align_boundary,
+                                           std::vector<Eigen::Vector3d>& position) {
+  const auto& levels = p.levels;
+  Position_field_report report;
+  report.lattice_scale = h;
+  report.levels = levels.size();
+  std::vector<std::vector<Eigen::Vector3d>> cross(levels.size());
+  cross[0] = fine_cross;
+  for (std::size_t k = 1; k < levels.size(); ++k) {
+    cross[k].resize(levels[k].size());
+    for (std::size_t c = 0; c < levels[k].size(); ++c) {
+      const Rosy_vertex rv = rosy_vertex(levels[k].normal[c], levels[k].metric[c]);
+      const std::int64_t f = levels[k].fine[c][0];
+      const Eigen::Matrix3d R = rotation_between_normals(levels[k - 1].normal[f], levels[k].normal[c]);
+      cross[k][c] = from_whitened(rv, std::arg(whitened(rv, R * cross[k - 1][f])));
+    }
+  }
+  with_threads(threads, [&] {
+    coarse_to_fine(
+        levels, iterations, threads,
+        [&](std::size_t k) { return Position_solver(levels[k], cross[k], h, align_boundary ? &p.tangents[k] : nullptr); },
+        [&](std::size_t k, Position_solver& solver) { if (k == 0) position = solver.state; },
+        [](std::size_t, Position_solver&) {});
+  });
+  const std::vector<Lattice_frame> frames = lattice_frames(levels[0], fine_cross, h);
+  for (std::size_t f = 0; f < p.domain.number_of_faces(); ++f) {
+    const auto& t = p.domain.triangles[f];
+    const Lattice_frame& fr = frames[t[0]];
+    // The three edge offsets, each rounded on its own in vertex t[0]'s lattice, must close up.
+    const Eigen::Vector2d c12 = fr.coordinates(fr.project(position[t[2]]) - fr.project(position[t[1]]));
+    const Eigen::Vector2i r12(int(std::lround(c12.x())), int(std::lround(c12.y())));
+    if (fr.offset(position[t[0]], position[t[1]]) + r12 != fr.offset(position[t[0]], position[t[2]]))
+      report.singular_faces.push_back(f);
+  }
+  return report;
+}
 
 } // namespace internal
 
@@ -110,44 +181,17 @@ Position_field_report compute_position_field(const TriangleMesh& mesh, FaceMetri
                                              FaceGuidanceMap face_guidance_map, VertexCrossMap vertex_cross_map,
                                              VertexPositionMap vertex_position_map, double number_of_faces,
                                              const NamedParameters& np = CGAL::parameters::default_values()) {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  auto vpm = internal::reference_point_map(mesh, np);
-  const int threads = internal::choose(np, internal_np::number_of_threads_t{}, 0);
-  const int iterations = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 20);
   if (!(number_of_faces > 0.)) throw std::invalid_argument("compute_position_field: number_of_faces must be positive");
-
-  const internal::Triangle_domain<TriangleMesh> domain(mesh, vpm);
-  std::vector<internal::Boundary_tangents> boundary;
-  std::vector<internal::Hierarchy_level> levels =
-      internal::build_hierarchy(internal::finest_level(domain, face_metric_map, face_guidance_map, boundary));
-  Position_field_report report;
-  report.lattice_scale = std::sqrt(internal::g_area(domain, face_metric_map) / number_of_faces);
-  report.levels = levels.size();
-
-  // Crosses of the coarse levels: a fine child's cross, projected and g-normalised.
-  std::vector<std::vector<Eigen::Vector3d>> cross(levels.size());
-  cross[0].resize(levels[0].size());
-  for (std::size_t v = 0; v < domain.number_of_vertices(); ++v) cross[0][v] = get(vertex_cross_map, domain.vertices[v]);
-  for (std::size_t k = 1; k < levels.size(); ++k) {
-    cross[k].resize(levels[k].size());
-    for (std::size_t c = 0; c < levels[k].size(); ++c) {
-      const internal::Rosy_vertex rv = internal::rosy_vertex(levels[k].normal[c], levels[k].metric[c]);
-      const std::int64_t f = levels[k].fine[c][0];
-      const Eigen::Matrix3d R = rotation_between_normals(levels[k - 1].normal[f], levels[k].normal[c]);
-      cross[k][c] = internal::from_whitened(rv, std::arg(internal::whitened(rv, R * cross[k - 1][f])));
-    }
-  }
-  internal::with_threads(threads, [&] {
-    internal::coarse_to_fine(
-        levels, iterations, threads,
-        [&](std::size_t k) { return internal::Position_solver(levels[k], cross[k], report.lattice_scale); },
-        [&](std::size_t k, internal::Position_solver& solver) {
-          if (k == 0)
-            for (std::size_t v = 0; v < domain.number_of_vertices(); ++v) put(vertex_position_map, domain.vertices[v], solver.state[v]);
-        },
-        [](std::size_t, internal::Position_solver&) {});
-  });
+  const internal::Cross_field_options o(np);
+  const internal::Field_problem<TriangleMesh> problem(mesh, internal::reference_point_map(mesh, np), face_metric_map,
+                                                      face_guidance_map);
+  std::vector<Eigen::Vector3d> cross, position;
+  for (std::size_t v = 0; v < problem.domain.number_of_vertices(); ++v)
+    cross.push_back(get(vertex_cross_map, problem.domain.vertices[v]));
+  const double h = std::sqrt(internal::g_area(problem.domain, face_metric_map) / number_of_faces);
+  const Position_field_report report =
+      internal::solve_position_field(problem, cross, h, o.iterations, o.threads, o.align_boundary, position);
+  for (std::size_t v = 0; v < problem.domain.number_of_vertices(); ++v) put(vertex_position_map, problem.domain.vertices[v], position[v]);
   return report;
 }
 

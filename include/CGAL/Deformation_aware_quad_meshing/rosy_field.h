@@ -235,6 +235,94 @@ Hierarchy_level finest_level(const Domain& d, FaceMetricMap face_metric, FaceGui
 
 } // namespace internal
 
+namespace internal {
+
+/// The reference mesh prepared once for both fields: flat arrays, the
+/// multiresolution hierarchy and the boundary tangents of every level.
+template <typename TriangleMesh>
+struct Field_problem {
+  Triangle_domain<TriangleMesh> domain;
+  std::vector<Hierarchy_level> levels;
+  std::vector<std::vector<Boundary_tangents>> tangents;  // per level
+
+  template <typename VertexPointMap, typename FaceMetricMap, typename FaceGuidanceMap>
+  Field_problem(const TriangleMesh& mesh, VertexPointMap vpm, FaceMetricMap face_metric_map,
+                FaceGuidanceMap face_guidance_map)
+      : domain(mesh, vpm) {
+    std::vector<Boundary_tangents> finest_tangents;
+    levels = build_hierarchy(finest_level(domain, face_metric_map, face_guidance_map, finest_tangents));
+    // Boundary tangents of coarse levels: those of a fine vertex on the boundary.
+    tangents.resize(levels.size());
+    tangents[0] = std::move(finest_tangents);
+    for (std::size_t k = 1; k < levels.size(); ++k) {
+      tangents[k].assign(levels[k].size(), {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+      for (std::size_t c = 0; c < levels[k].size(); ++c)
+        for (std::int64_t f : levels[k].fine[c])
+          if (f >= 0 && tangents[k - 1][f][0].squaredNorm() > 0. && tangents[k][c][0].squaredNorm() == 0.) {
+            const Eigen::Vector3d& n = levels[k].normal[c];
+            for (int s = 0; s < 2; ++s) {
+              const Eigen::Vector3d t = tangents[k - 1][f][s] - tangents[k - 1][f][s].dot(n) * n;
+              if (t.squaredNorm() > 0.) tangents[k][c][s] = t.normalized();
+            }
+          }
+    }
+  }
+};
+
+/// Options of the cross-field solve, read from named parameters.
+struct Cross_field_options {
+  int threads = 0, iterations = 20;
+  double guidance_weight = 1.;
+  bool align_boundary = true;
+  unsigned seed = 0;
+
+  template <typename NamedParameters>
+  explicit Cross_field_options(const NamedParameters& np) {
+    using CGAL::parameters::choose_parameter;
+    using CGAL::parameters::get_parameter;
+    threads = choose(np, internal_np::number_of_threads_t{}, 0);
+    iterations = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 20);
+    guidance_weight = choose(np, internal_np::guidance_weight_t{}, 1.);
+    align_boundary = choose(np, internal_np::boundary_alignment_t{}, true);
+    seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
+  }
+};
+
+/// The cross field of the finest level (one g-unit world vector per vertex).
+template <typename TriangleMesh>
+Cross_field_report solve_cross_field(const Field_problem<TriangleMesh>& p, const Cross_field_options& o,
+                                     std::vector<Eigen::Vector3d>& cross) {
+  Cross_field_report report;
+  report.levels = p.levels.size();
+  for (const auto& l : p.levels) report.level_sizes.push_back(l.size());
+  report.energy_before.assign(p.levels.size(), 0.);
+  report.energy_after.assign(p.levels.size(), 0.);
+  with_threads(o.threads, [&] {
+    coarse_to_fine(
+        p.levels, o.iterations, o.threads,
+        [&](std::size_t k) {
+          return Rosy_solver(p.levels[k], o.align_boundary ? &p.tangents[k] : nullptr, o.guidance_weight, o.seed);
+        },
+        [&](std::size_t k, Rosy_solver& solver) {
+          report.energy_after[k] = solver.energy();
+          if (k != 0) return;
+          for (std::size_t f = 0; f < p.domain.number_of_faces(); ++f) {
+            const auto& t = p.domain.triangles[f];
+            const int s = (solver.period_jump(t[0], t[1]) + solver.period_jump(t[1], t[2]) + solver.period_jump(t[2], t[0])) % 4;
+            if (s == 0) continue;
+            const int q = s == 1 ? 1 : s == 3 ? -1 : 2;
+            report.singularities.push_back({f, q});
+            report.index_sum_quarters += q;
+          }
+          cross = solver.state;
+        },
+        [&](std::size_t k, Rosy_solver& solver) { report.energy_before[k] = solver.energy(); });
+  });
+  return report;
+}
+
+} // namespace internal
+
 /// \ingroup PkgDAQMRef
 /// The metric-aware 4-RoSy cross field of section 6.1 on the vertices of the
 /// reference mesh: crosses orthonormal under the metric g (`face_metric_map`,
@@ -253,61 +341,11 @@ template <typename TriangleMesh, typename FaceMetricMap, typename FaceGuidanceMa
 Cross_field_report compute_cross_field(const TriangleMesh& mesh, FaceMetricMap face_metric_map,
                                        FaceGuidanceMap face_guidance_map, VertexCrossMap vertex_cross_map,
                                        const NamedParameters& np = CGAL::parameters::default_values()) {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  auto vpm = internal::reference_point_map(mesh, np);
-  const int threads = internal::choose(np, internal_np::number_of_threads_t{}, 0);
-  const int iterations = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 20);
-  const double guidance_weight = internal::choose(np, internal_np::guidance_weight_t{}, 1.);
-  const bool align_boundary = internal::choose(np, internal_np::boundary_alignment_t{}, true);
-  const unsigned seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
-
-  const internal::Triangle_domain<TriangleMesh> domain(mesh, vpm);
-  std::vector<internal::Boundary_tangents> boundary_tangent;
-  std::vector<internal::Hierarchy_level> levels =
-      internal::build_hierarchy(internal::finest_level(domain, face_metric_map, face_guidance_map, boundary_tangent));
-  // Boundary tangents of coarse levels: those of a fine vertex on the boundary.
-  std::vector<std::vector<internal::Boundary_tangents>> tangents(levels.size());
-  tangents[0] = boundary_tangent;
-  for (std::size_t k = 1; k < levels.size(); ++k) {
-    tangents[k].assign(levels[k].size(), {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
-    for (std::size_t c = 0; c < levels[k].size(); ++c)
-      for (std::int64_t f : levels[k].fine[c])
-        if (f >= 0 && tangents[k - 1][f][0].squaredNorm() > 0. && tangents[k][c][0].squaredNorm() == 0.) {
-          const Eigen::Vector3d& n = levels[k].normal[c];
-          for (int s = 0; s < 2; ++s) {
-            const Eigen::Vector3d t = tangents[k - 1][f][s] - tangents[k - 1][f][s].dot(n) * n;
-            if (t.squaredNorm() > 0.) tangents[k][c][s] = t.normalized();
-          }
-        }
-  }
-
-  Cross_field_report report;
-  report.levels = levels.size();
-  for (const auto& l : levels) report.level_sizes.push_back(l.size());
-  report.energy_before.assign(levels.size(), 0.);
-  report.energy_after.assign(levels.size(), 0.);
-  internal::with_threads(threads, [&] {
-    internal::coarse_to_fine(
-        levels, iterations, threads,
-        [&](std::size_t k) {
-          return internal::Rosy_solver(levels[k], align_boundary ? &tangents[k] : nullptr, guidance_weight, seed);
-        },
-        [&](std::size_t k, internal::Rosy_solver& solver) {
-          report.energy_after[k] = solver.energy();
-          if (k != 0) return;
-          for (std::size_t f = 0; f < domain.number_of_faces(); ++f) {
-            const auto& t = domain.triangles[f];
-            const int s = (solver.period_jump(t[0], t[1]) + solver.period_jump(t[1], t[2]) + solver.period_jump(t[2], t[0])) % 4;
-            if (s == 0) continue;
-            const int q = s == 1 ? 1 : s == 3 ? -1 : 2;
-            report.singularities.push_back({f, q});
-            report.index_sum_quarters += q;
-          }
-          for (std::size_t v = 0; v < domain.number_of_vertices(); ++v) put(vertex_cross_map, domain.vertices[v], solver.state[v]);
-        },
-        [&](std::size_t k, internal::Rosy_solver& solver) { report.energy_before[k] = solver.energy(); });
-  });
+  const internal::Field_problem<TriangleMesh> problem(mesh, internal::reference_point_map(mesh, np), face_metric_map,
+                                                      face_guidance_map);
+  std::vector<Eigen::Vector3d> cross;
+  const Cross_field_report report = internal::solve_cross_field(problem, internal::Cross_field_options(np), cross);
+  for (std::size_t v = 0; v < problem.domain.number_of_vertices(); ++v) put(vertex_cross_map, problem.domain.vertices[v], cross[v]);
   return report;
 }
 

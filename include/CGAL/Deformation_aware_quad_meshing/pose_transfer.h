@@ -1,0 +1,116 @@
+// Copyright (c) 2026 DAQM contributors. Header-only, C++17.
+#ifndef CGAL_DEFORMATION_AWARE_QUAD_MESHING_POSE_TRANSFER_H
+#define CGAL_DEFORMATION_AWARE_QUAD_MESHING_POSE_TRANSFER_H
+
+#include <CGAL/Deformation_aware_quad_meshing/parameters.h>
+#include <CGAL/Deformation_aware_quad_meshing/pose_set.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Polygon_mesh_processing/locate.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <vector>
+
+namespace CGAL {
+namespace Deformation_aware_quad_meshing {
+
+/// \ingroup PkgDAQMRef
+/// Closest points and face locations on the reference pose, through one AABB
+/// tree (`PMP::locate_with_AABB_tree`).
+template <typename TriangleMesh, typename VertexPointMap = typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>
+class Reference_locator {
+public:
+  using Point_3 = typename boost::property_traits<VertexPointMap>::value_type;
+  using Kernel = typename CGAL::Kernel_traits<Point_3>::Kernel;
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VertexPointMap>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+  using Face_location = CGAL::Polygon_mesh_processing::Face_location<TriangleMesh, typename Kernel::FT>;
+
+  explicit Reference_locator(const TriangleMesh& mesh) : Reference_locator(mesh, get(CGAL::vertex_point, mesh)) {}
+  Reference_locator(const TriangleMesh& mesh, VertexPointMap vpm) : m_mesh(mesh), m_vpm(vpm) {
+    CGAL::Polygon_mesh_processing::build_AABB_tree(mesh, m_tree, CGAL::parameters::vertex_point_map(vpm));
+    m_tree.accelerate_distance_queries();
+  }
+  Point_3 closest_point(const Point_3& p) const { return m_tree.closest_point(p); }
+  Face_location locate(const Point_3& p) const {
+    return CGAL::Polygon_mesh_processing::locate_with_AABB_tree(p, m_tree, m_mesh, CGAL::parameters::vertex_point_map(m_vpm));
+  }
+  const TriangleMesh& mesh() const { return m_mesh; }
+
+private:
+  const TriangleMesh& m_mesh;
+  VertexPointMap m_vpm;
+  Tree m_tree;
+};
+
+/// \ingroup PkgDAQMRef
+/// Where every vertex of a quad mesh lies on the reference pose: a face of the
+/// reference mesh and barycentric coordinates (indexed by the quad mesh's
+/// vertex index map). Deforming the quad mesh into a pose evaluates the same
+/// barycentric combination of that pose's vertices.
+template <typename TriangleMesh>
+struct Quad_embedding {
+  using Face_location = CGAL::Polygon_mesh_processing::Face_location<TriangleMesh, double>;
+  std::vector<Face_location> locations;
+  /// Largest distance from a quad vertex to the reference pose before locating
+  /// it (0 up to rounding for meshes made by this package).
+  double max_distance = 0.;
+};
+
+/// \ingroup PkgDAQMRef
+/// Locates every vertex of `quad_mesh` on `reference_mesh` by closest point.
+/// Named parameters: `vertex_point_map` of the reference mesh.
+template <typename PolygonMesh, typename TriangleMesh, typename NamedParameters = CGAL::parameters::Default_named_parameters>
+Quad_embedding<TriangleMesh> embed_on_reference(const PolygonMesh& quad_mesh, const TriangleMesh& reference_mesh,
+                                                const NamedParameters& np = CGAL::parameters::default_values()) {
+  const auto vpm = internal::reference_point_map(reference_mesh, np);
+  const Reference_locator<TriangleMesh, std::decay_t<decltype(vpm)>> locator(reference_mesh, vpm);
+  auto qim = CGAL::get_initialized_vertex_index_map(quad_mesh);
+  auto qpm = get(CGAL::vertex_point, quad_mesh);
+  Quad_embedding<TriangleMesh> e;
+  e.locations.resize(CGAL::num_vertices(quad_mesh));
+  for (auto v : CGAL::vertices(quad_mesh)) {
+    const auto& p = get(qpm, v);
+    const typename decltype(locator)::Point_3 p3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    const auto loc = locator.locate(p3);
+    e.locations[get(qim, v)] = {loc.first, {CGAL::to_double(loc.second[0]), CGAL::to_double(loc.second[1]), CGAL::to_double(loc.second[2])}};
+    const auto on = CGAL::Polygon_mesh_processing::construct_point(loc, reference_mesh, CGAL::parameters::vertex_point_map(vpm));
+    e.max_distance = std::max(e.max_distance, std::sqrt(CGAL::to_double(CGAL::squared_distance(on, p3))));
+  }
+  return e;
+}
+
+/// \ingroup PkgDAQMRef
+/// Moves the vertices of `quad_mesh` (through `quad_point_map`) to their
+/// embedded positions in the pose given by `pose_point_map` on the reference
+/// mesh: the same connectivity in every pose.
+template <typename TriangleMesh, typename PosePointMap, typename PolygonMesh, typename QuadPointMap>
+void deform_to_pose(const Quad_embedding<TriangleMesh>& embedding, const TriangleMesh& reference_mesh,
+                    PosePointMap pose_point_map, PolygonMesh& quad_mesh, QuadPointMap quad_point_map) {
+  using Point = typename boost::property_traits<QuadPointMap>::value_type;
+  auto qim = CGAL::get_initialized_vertex_index_map(quad_mesh);
+  if (embedding.locations.size() != CGAL::num_vertices(quad_mesh))
+    throw std::invalid_argument("deform_to_pose: the embedding was made for a mesh with " +
+                                std::to_string(embedding.locations.size()) + " vertices, this one has " +
+                                std::to_string(CGAL::num_vertices(quad_mesh)));
+  for (auto v : CGAL::vertices(quad_mesh)) {
+    const auto& loc = embedding.locations[get(qim, v)];
+    const auto h = CGAL::halfedge(loc.first, reference_mesh);
+    // Barycentric coordinates follow source(h), target(h), target(next(h)) (PMP::locate).
+    const auto& a = get(pose_point_map, CGAL::source(h, reference_mesh));
+    const auto& b = get(pose_point_map, CGAL::target(h, reference_mesh));
+    const auto& c = get(pose_point_map, CGAL::target(CGAL::next(h, reference_mesh), reference_mesh));
+    const double w0 = loc.second[0], w1 = loc.second[1], w2 = loc.second[2];
+    put(quad_point_map, v,
+        Point(w0 * CGAL::to_double(a.x()) + w1 * CGAL::to_double(b.x()) + w2 * CGAL::to_double(c.x()),
+              w0 * CGAL::to_double(a.y()) + w1 * CGAL::to_double(b.y()) + w2 * CGAL::to_double(c.y()),
+              w0 * CGAL::to_double(a.z()) + w1 * CGAL::to_double(b.z()) + w2 * CGAL::to_double(c.z())));
+  }
+}
+
+} // namespace Deformation_aware_quad_meshing
+} // namespace CGAL
+
+#endif

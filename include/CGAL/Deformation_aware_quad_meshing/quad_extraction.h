@@ -1,0 +1,250 @@
+// Copyright (c) 2026 DAQM contributors. Header-only, C++17.
+#ifndef CGAL_DEFORMATION_AWARE_QUAD_MESHING_QUAD_EXTRACTION_H
+#define CGAL_DEFORMATION_AWARE_QUAD_MESHING_QUAD_EXTRACTION_H
+
+#include <CGAL/Deformation_aware_quad_meshing/position_field.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+
+#include <CGAL/property_map.h>
+
+#include <map>
+#include <numeric>
+
+namespace CGAL {
+namespace Deformation_aware_quad_meshing {
+
+/// \ingroup PkgDAQMRef
+/// What `extract_quad_dominant_mesh()` produced.
+struct Extraction_report {
+  std::size_t vertices = 0, quads = 0, triangles = 0, other_faces = 0;
+  std::size_t collapsed_edges = 0;
+  /// Collapses refused because they would change the topology (link
+  /// condition): the two lattice vertices stay apart, the mesh stays valid.
+  std::size_t refused_collapses = 0;
+};
+
+namespace internal {
+
+using Work_kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Work_mesh = CGAL::Surface_mesh<Work_kernel::Point_3>;
+
+inline Work_kernel::Point_3 to_point(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
+inline Eigen::Vector3d to_vector(const Work_kernel::Point_3& p) { return {p.x(), p.y(), p.z()}; }
+
+/// The extraction of section 6 as topology-preserving clustering: every
+/// reference edge whose endpoints round to the same lattice point (offset 0)
+/// is collapsed, in a fixed order, unless the collapse fails the link
+/// condition, so the result is a triangle mesh homeomorphic to the input whose
+/// vertices are lattice points; pairs of triangles sharing a lattice diagonal
+/// (offset (+-1, +-1)) are then joined into quads. Unlike tracing faces in the
+/// lattice graph (Instant Meshes) this cannot leave holes or non-manifold edges.
+template <typename Domain>
+Work_mesh extract_quad_dominant(const Domain& d, const std::vector<Lattice_frame>& frames,
+                                const std::vector<Eigen::Vector3d>& q, Extraction_report& report) {
+  const std::size_t nv = d.number_of_vertices();
+  Work_mesh work;
+  for (std::size_t v = 0; v < nv; ++v) work.add_vertex(to_point(d.reference_points[v]));
+  for (std::size_t f = 0; f < d.number_of_faces(); ++f) {
+    const auto& t = d.triangles[f];
+    if (work.add_face(Work_mesh::Vertex_index(t[0]), Work_mesh::Vertex_index(t[1]), Work_mesh::Vertex_index(t[2])) ==
+        Work_mesh::null_face())
+      throw Input_error("extraction: face " + std::to_string(f) + " makes the reference mesh non-manifold");
+  }
+  auto offset = [&](std::size_t a, std::size_t b) { return frames[a].offset(q[a], q[b]); };
+
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> same_point;
+  for (std::size_t f = 0; f < d.number_of_faces(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      std::uint32_t a = d.triangles[f][k], b = d.triangles[f][(k + 1) % 3];
+      if (a > b) std::swap(a, b);
+      if (offset(a, b) == Eigen::Vector2i::Zero() && offset(b, a) == Eigen::Vector2i::Zero()) same_point.push_back({a, b});
+    }
+  std::sort(same_point.begin(), same_point.end());
+  same_point.erase(std::unique(same_point.begin(), same_point.end()), same_point.end());
+
+  std::vector<std::uint32_t> parent(nv);
+  std::iota(parent.begin(), parent.end(), 0u);
+  auto find = [&](std::uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  // A refused collapse may become possible once its neighbours have merged.
+  for (int pass = 0; pass < 3; ++pass) {
+    std::size_t refused = 0, done = 0;
+    for (const auto& e : same_point) {
+      const std::uint32_t a = find(e.first), b = find(e.second);
+      if (a == b) continue;
+      const auto h = CGAL::halfedge(Work_mesh::Vertex_index(a), Work_mesh::Vertex_index(b), work);
+      if (!h.second) continue;
+      if (!CGAL::Euler::does_satisfy_link_condition(CGAL::edge(h.first, work), work)) { ++refused; continue; }
+      const std::uint32_t s = std::uint32_t(CGAL::Euler::collapse_edge(CGAL::edge(h.first, work), work));
+      parent[a] = parent[b] = s;
+      ++done;
+    }
+    report.collapsed_edges += done;
+    report.refused_collapses = refused;
+    if (refused == 0 || done == 0) break;
+  }
+
+  // Place each lattice vertex: its lattice point, brought onto the part of
+  // the reference surface its members cover (their incident triangles, or
+  // their boundary edges for a boundary vertex, or a corner it contains).
+  std::vector<std::vector<std::uint32_t>> members(nv);
+  for (std::uint32_t v = 0; v < nv; ++v) members[find(v)].push_back(v);
+  std::vector<std::vector<std::array<std::uint32_t, 2>>> boundary_edges(nv);
+  std::vector<char> on_boundary(nv, 0);
+  for (std::size_t f = 0; f < d.number_of_faces(); ++f)
+    for (int k = 0; k < 3; ++k)
+      if (d.face_neighbours[f][k] < 0) {
+        const std::uint32_t a = d.triangles[f][k], b = d.triangles[f][(k + 1) % 3];
+        boundary_edges[a].push_back({a, b});
+        boundary_edges[b].push_back({a, b});
+        on_boundary[a] = on_boundary[b] = 1;
+      }
+  const Work_kernel::Construct_projected_point_3 project;
+  for (Work_mesh::Vertex_index v : work.vertices()) {
+    const std::uint32_t s = std::uint32_t(v);
+    const Work_kernel::Point_3 target = to_point(q[s]);
+    double best = std::numeric_limits<double>::infinity();
+    Work_kernel::Point_3 placed = work.point(v);
+    auto consider = [&](const Work_kernel::Point_3& p) {
+      const double dist = CGAL::squared_distance(p, target);
+      if (dist < best) { best = dist; placed = p; }
+    };
+    bool boundary = false, corner = false;
+    for (std::uint32_t m : members[s]) {
+      if (!on_boundary[m]) continue;
+      boundary = true;
+      const auto& be = boundary_edges[m];
+      if (be.size() == 2) {
+        const Eigen::Vector3d t0 = (d.reference_points[be[0][1]] - d.reference_points[be[0][0]]).normalized();
+        const Eigen::Vector3d t1 = (d.reference_points[be[1][1]] - d.reference_points[be[1][0]]).normalized();
+        if (t0.dot(t1) < 0.7) {
+          // A corner of the boundary stays a vertex (the first one met).
+          if (!corner) placed = to_point(d.reference_points[m]);
+          corner = true;
+        }
+      }
+    }
+    if (corner) { work.point(v) = placed; continue; }
+    for (std::uint32_t m : members[s]) {
+      if (boundary) {
+        for (const auto& e : boundary_edges[m])
+          consider(project(Work_kernel::Segment_3(to_point(d.reference_points[e[0]]), to_point(d.reference_points[e[1]])), target));
+      } else {
+        for (std::size_t k = d.vertex_face_offsets[m]; k < d.vertex_face_offsets[m + 1]; ++k) {
+          const auto& t = d.triangles[d.vertex_faces[k]];
+          const Work_kernel::Triangle_3 tri(to_point(d.reference_points[t[0]]), to_point(d.reference_points[t[1]]),
+                                            to_point(d.reference_points[t[2]]));
+          consider(tri.is_degenerate() ? to_point(d.reference_points[m]) : project(tri, target));
+        }
+      }
+    }
+    work.point(v) = placed;
+  }
+
+  // Join triangle pairs across lattice diagonals into quads.
+  std::vector<Work_mesh::Halfedge_index> diagonals;
+  for (Work_mesh::Edge_index e : work.edges()) {
+    if (work.is_border(e)) continue;
+    const auto h = work.halfedge(e);
+    const Eigen::Vector2i o = offset(std::uint32_t(work.source(h)), std::uint32_t(work.target(h)));
+    if (std::abs(o.x()) == 1 && std::abs(o.y()) == 1) diagonals.push_back(h);
+  }
+  for (Work_mesh::Halfedge_index h : diagonals)
+    if (CGAL::degree(work.face(h), work) == 3 && CGAL::degree(work.face(work.opposite(h)), work) == 3)
+      CGAL::Euler::join_face(h, work);
+  work.collect_garbage();
+  report.vertices = work.number_of_vertices();
+  for (Work_mesh::Face_index f : work.faces()) {
+    const std::size_t n = CGAL::degree(f, work);
+    (n == 4 ? report.quads : n == 3 ? report.triangles : report.other_faces) += 1;
+  }
+  return work;
+}
+
+/// 1-to-4 midpoint subdivisions of a triangle soup, `levels` times; new points
+/// lie on the input triangles and `parent` maps every output triangle to the
+/// input triangle it lies in (so that face data carries over exactly).
+struct Refined_triangles {
+  std::vector<Eigen::Vector3d> points;
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  std::vector<std::uint32_t> parent;
+};
+
+inline Refined_triangles refine_midpoint(const std::vector<Eigen::Vector3d>& points,
+                                         const std::vector<std::array<std::uint32_t, 3>>& triangles, int levels) {
+  Refined_triangles r{points, triangles, std::vector<std::uint32_t>(triangles.size())};
+  std::iota(r.parent.begin(), r.parent.end(), 0u);
+  for (int level = 0; level < levels; ++level) {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> midpoint;
+    auto mid = [&](std::uint32_t a, std::uint32_t b) {
+      const auto key = std::minmax(a, b);
+      const auto it = midpoint.find(key);
+      if (it != midpoint.end()) return it->second;
+      r.points.push_back(0.5 * (r.points[a] + r.points[b]));
+      return midpoint[key] = std::uint32_t(r.points.size() - 1);
+    };
+    std::vector<std::array<std::uint32_t, 3>> next;
+    std::vector<std::uint32_t> next_parent;
+    next.reserve(4 * r.triangles.size());
+    for (std::size_t f = 0; f < r.triangles.size(); ++f) {
+      const auto [a, b, c] = r.triangles[f];
+      const std::uint32_t ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
+      for (const auto& t : {std::array<std::uint32_t, 3>{a, ab, ca}, {ab, b, bc}, {ca, bc, c}, {ab, bc, ca}}) {
+        next.push_back(t);
+        next_parent.push_back(r.parent[f]);
+      }
+    }
+    r.triangles = std::move(next);
+    r.parent = std::move(next_parent);
+  }
+  return r;
+}
+
+} // namespace internal
+
+/// \ingroup PkgDAQMRef
+/// Extracts the quad-dominant mesh of the position field (section 6): one
+/// vertex per lattice point covered by the field, edges between lattice
+/// neighbours, quads for lattice cells, triangles where the lattice is
+/// irregular (near singularities). The output is an oriented manifold polygon
+/// mesh with the topology of `mesh` (every component keeps its Euler
+/// characteristic, boundaries stay boundaries) and its vertices on `mesh`.
+///
+/// `vertex_cross_map` and `vertex_position_field_map` are the outputs of
+/// `compute_cross_field()` and `compute_position_field()`, `lattice_scale` the
+/// latter's `Position_field_report::lattice_scale`.
+/// Named parameters: `vertex_point_map` of `mesh`.
+template <typename TriangleMesh, typename FaceMetricMap, typename VertexCrossMap, typename VertexPositionFieldMap,
+          typename PolygonMesh, typename NamedParameters = CGAL::parameters::Default_named_parameters>
+Extraction_report extract_quad_dominant_mesh(const TriangleMesh& mesh, FaceMetricMap face_metric_map,
+                                             VertexCrossMap vertex_cross_map,
+                                             VertexPositionFieldMap vertex_position_field_map, double lattice_scale,
+                                             PolygonMesh& quad_mesh,
+                                             const NamedParameters& np = CGAL::parameters::default_values()) {
+  const internal::Triangle_domain<TriangleMesh> domain(mesh, internal::reference_point_map(mesh, np));
+  std::vector<internal::Boundary_tangents> tangents;
+  const auto no_guidance = CGAL::Constant_property_map<typename internal::Triangle_domain<TriangleMesh>::face_descriptor,
+                                                       Guidance_direction>(Guidance_direction());
+  const internal::Hierarchy_level finest = internal::finest_level(domain, face_metric_map, no_guidance, tangents);
+  std::vector<Eigen::Vector3d> cross, q;
+  for (auto v : domain.vertices) {
+    cross.push_back(get(vertex_cross_map, v));
+    q.push_back(get(vertex_position_field_map, v));
+  }
+  Extraction_report report;
+  const internal::Work_mesh work =
+      internal::extract_quad_dominant(domain, internal::lattice_frames(finest, cross, lattice_scale), q, report);
+  CGAL::copy_face_graph(work, quad_mesh);
+  return report;
+}
+
+} // namespace Deformation_aware_quad_meshing
+} // namespace CGAL
+
+#endif

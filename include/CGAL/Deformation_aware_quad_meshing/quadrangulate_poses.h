@@ -1,0 +1,203 @@
+// Copyright (c) 2026 DAQM contributors. Header-only, C++17.
+#ifndef CGAL_DEFORMATION_AWARE_QUAD_MESHING_QUADRANGULATE_POSES_H
+#define CGAL_DEFORMATION_AWARE_QUAD_MESHING_QUADRANGULATE_POSES_H
+
+#include <CGAL/Deformation_aware_quad_meshing/deformation_metric.h>
+#include <CGAL/Deformation_aware_quad_meshing/extremal_combiners.h>
+#include <CGAL/Deformation_aware_quad_meshing/metric_policies.h>
+#include <CGAL/Deformation_aware_quad_meshing/pose_transfer.h>
+#include <CGAL/Deformation_aware_quad_meshing/quad_extraction.h>
+
+#include <CGAL/Subdivision_method_3/subdivision_hosts_3.h>
+#include <CGAL/Subdivision_method_3/subdivision_masks_3.h>
+
+#include <boost/property_map/property_map.hpp>
+
+#include <chrono>
+
+namespace CGAL {
+namespace Deformation_aware_quad_meshing {
+
+/// \ingroup PkgDAQMRef
+/// What `quadrangulate_poses()` did, stage by stage.
+struct Quadrangulation_report {
+  Deformation_metric_report metric;
+  Cross_field_report cross_field;
+  Position_field_report position_field;
+  Extraction_report extraction;   ///< of the quad-dominant mesh
+  int refinement_levels = 0;      ///< 1-to-4 midpoint subdivisions of the reference before the fields
+  std::size_t field_vertices = 0; ///< vertices the fields were solved on
+  int sizing_attempts = 0;        ///< position-field solves to hit the face count
+  std::size_t target_faces = 0, faces = 0;
+  double seconds_metric = 0., seconds_fields = 0., seconds_extraction = 0.;
+};
+
+/// \ingroup PkgDAQMRef
+template <typename TriangleMesh>
+struct Quadrangulation {
+  Quad_embedding<TriangleMesh> embedding;
+  Quadrangulation_report report;
+};
+
+namespace internal {
+
+/// Refinement levels so that the mean edge length in the metric is at most a
+/// third of the lattice scale h: every lattice cell then holds several
+/// reference vertices, which the clustering extraction needs.
+template <typename Domain>
+int refinement_levels(const Domain& d, const std::vector<Eigen::Matrix3d>& metric, double h, std::size_t max_faces) {
+  double sum = 0.;
+  std::size_t n = 0;
+  for (std::size_t f = 0; f < d.number_of_faces(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d e = d.reference_points[d.triangles[f][(k + 1) % 3]] - d.reference_points[d.triangles[f][k]];
+      const double l2 = e.dot(metric[f] * e);
+      if (std::isfinite(l2) && l2 > 0.) { sum += std::sqrt(l2); ++n; }
+    }
+  const double mean = n ? sum / double(n) : 0.;
+  int levels = 0;
+  for (std::size_t faces = d.number_of_faces(); mean / double(1 << levels) > h / 3. && faces * 4 <= max_faces; faces *= 4)
+    ++levels;
+  return levels;
+}
+
+inline std::size_t final_face_count(const Work_mesh& m, bool quad_dominant) {
+  if (quad_dominant) return m.number_of_faces();
+  std::size_t n = 0;
+  for (auto f : m.faces()) n += CGAL::degree(f, m);  // midpoint subdivision: an n-gon becomes n quads
+  return n;
+}
+
+} // namespace internal
+
+/// \ingroup PkgDAQMRef
+/// The whole pipeline of the paper: the pose metrics of `poses` (a PoseRange
+/// such as `Pose_set`, on `reference_mesh`) combined into one metric on pose 0
+/// (sections 4-5), the metric-aware cross and position fields (section 6.1),
+/// extraction of the quad-dominant mesh and one midpoint subdivision into pure
+/// quads (section 6). Writes the quad mesh on pose 0 into `quad_mesh` and
+/// returns its embedding (use `deform_to_pose()` for the other poses).
+///
+/// Named parameters: `pose_metric` (`Euclidean_metric()`), `extremal_combiner`
+/// (`Approximate_maximum_combiner()`), `orientation_guidance`
+/// (`Curvature_guidance()`), `number_of_output_faces` (1000; final faces,
+/// matched within a few percent), `quad_dominant` (false), `random_seed`,
+/// `number_of_iterations`, `guidance_weight`, `boundary_alignment`,
+/// `number_of_threads`, `progress_callback`, `vertex_point_map` (pose 0).
+template <typename TriangleMesh, typename PoseRange, typename PolygonMesh,
+          typename NamedParameters = CGAL::parameters::Default_named_parameters>
+Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_mesh, const PoseRange& poses,
+                                                  PolygonMesh& quad_mesh,
+                                                  const NamedParameters& np = CGAL::parameters::default_values()) {
+  using Clock = std::chrono::steady_clock;
+  auto seconds = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  const auto metric = internal::choose(np, internal_np::pose_metric_t{}, Euclidean_metric());
+  auto combiner = internal::choose(np, internal_np::extremal_combiner_t{}, Approximate_maximum_combiner());
+  const auto guidance = internal::choose(np, internal_np::orientation_guidance_t{}, Curvature_guidance());
+  const double target = internal::choose(np, internal_np::number_of_output_faces_t{}, 1000.);
+  const bool quad_dominant = internal::choose(np, internal_np::quad_dominant_t{}, false);
+  const Progress_callback progress = internal::choose(np, internal_np::progress_callback_t{}, Progress_callback());
+  if (!(target >= 1.)) throw std::invalid_argument("quadrangulate_poses: number_of_output_faces must be at least 1");
+  const internal::Cross_field_options field_options(np);
+  auto note = [&](const char* stage) { if (progress) progress(stage, 1.); };
+
+  Quadrangulation<TriangleMesh> result;
+  Quadrangulation_report& report = result.report;
+  report.target_faces = std::size_t(target);
+
+  // Metric and guidance on pose 0.
+  auto t0 = Clock::now();
+  const auto vpm = internal::reference_point_map(reference_mesh, np);
+  const internal::Triangle_domain<TriangleMesh> domain(reference_mesh, vpm);
+  auto fim = CGAL::get_initialized_face_index_map(reference_mesh);
+  std::vector<Eigen::Matrix3d> metric_of(domain.number_of_faces());
+  std::vector<Guidance_direction> guidance_of(domain.number_of_faces());
+  report.metric = compute_deformation_metric(reference_mesh, poses, metric, combiner, guidance,
+                                             boost::make_iterator_property_map(metric_of.begin(), fim),
+                                             boost::make_iterator_property_map(guidance_of.begin(), fim), np);
+  report.seconds_metric = seconds(t0);
+
+  // Fields on the (refined) reference.
+  t0 = Clock::now();
+  const double g_area = internal::g_area(domain, boost::make_iterator_property_map(metric_of.begin(), fim));
+  if (!(g_area > 0.)) throw Input_error("quadrangulate_poses: the reference mesh has no area in the metric");
+  // Midpoint subdivision turns an n-gon into n quads: about 4 per lattice cell.
+  const double cells = quad_dominant ? target : target / 4.;
+  double h = std::sqrt(g_area / cells);
+  report.refinement_levels = internal::refinement_levels(domain, metric_of, h, std::size_t(1) << 24);
+  const internal::Refined_triangles fine =
+      internal::refine_midpoint(domain.reference_points, domain.triangles, report.refinement_levels);
+  internal::Work_mesh fine_mesh;
+  for (const Eigen::Vector3d& p : fine.points) fine_mesh.add_vertex(internal::to_point(p));
+  for (std::size_t f = 0; f < fine.triangles.size(); ++f) {
+    const auto& t = fine.triangles[f];
+    if (fine_mesh.add_face(internal::Work_mesh::Vertex_index(t[0]), internal::Work_mesh::Vertex_index(t[1]),
+                           internal::Work_mesh::Vertex_index(t[2])) == internal::Work_mesh::null_face())
+      throw Input_error("quadrangulate_poses: face " + std::to_string(fine.parent[f]) + " makes the reference mesh non-manifold");
+  }
+  std::vector<Eigen::Matrix3d> fine_metric(fine.triangles.size());
+  std::vector<Guidance_direction> fine_guidance(fine.triangles.size());
+  for (std::size_t f = 0; f < fine.triangles.size(); ++f) {
+    fine_metric[f] = metric_of[fine.parent[f]];
+    fine_guidance[f] = guidance_of[fine.parent[f]];
+  }
+  auto ffim = get(CGAL::face_index, fine_mesh);
+  const internal::Field_problem<internal::Work_mesh> problem(
+      fine_mesh, get(CGAL::vertex_point, fine_mesh), boost::make_iterator_property_map(fine_metric.begin(), ffim),
+      boost::make_iterator_property_map(fine_guidance.begin(), ffim));
+  report.field_vertices = problem.domain.number_of_vertices();
+  std::vector<Eigen::Vector3d> cross;
+  report.cross_field = internal::solve_cross_field(problem, field_options, cross);
+  note("cross field");
+
+  // Position field and extraction, rescaling h until the face count fits.
+  internal::Work_mesh best;
+  double best_error = std::numeric_limits<double>::infinity();
+  double fields_s = seconds(t0), extraction_s = 0.;
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    t0 = Clock::now();
+    std::vector<Eigen::Vector3d> q;
+    Position_field_report position = internal::solve_position_field(problem, cross, h, field_options.iterations,
+                                                                     field_options.threads, field_options.align_boundary, q);
+    fields_s += seconds(t0);
+    t0 = Clock::now();
+    Extraction_report extraction;
+    internal::Work_mesh m = internal::extract_quad_dominant(
+        problem.domain, internal::lattice_frames(problem.levels[0], cross, h), q, extraction);
+    extraction_s += seconds(t0);
+    ++report.sizing_attempts;
+    const double count = double(internal::final_face_count(m, quad_dominant));
+    const double error = std::abs(count - target) / target;
+    if (error < best_error) {
+      best_error = error;
+      best = std::move(m);
+      report.position_field = std::move(position);
+      report.extraction = extraction;
+    }
+    if (error <= 0.02 || count == 0.) break;
+    h *= std::sqrt(count / target);
+  }
+  note("position field and extraction");
+
+  t0 = Clock::now();
+  if (!quad_dominant) {
+    CGAL::Subdivision_method_3::PQQ(best, CGAL::Linear_mask_3<internal::Work_mesh>(&best, get(CGAL::vertex_point, best)),
+                                    CGAL::parameters::number_of_iterations(1));
+    // New points are midpoints of chords: bring them back onto pose 0.
+    const Reference_locator<internal::Work_mesh> locator(fine_mesh);
+    for (auto v : best.vertices()) best.point(v) = locator.closest_point(best.point(v));
+  }
+  report.faces = best.number_of_faces();
+  CGAL::copy_face_graph(best, quad_mesh);
+  result.embedding = embed_on_reference(quad_mesh, reference_mesh, CGAL::parameters::vertex_point_map(vpm));
+  extraction_s += seconds(t0);
+  report.seconds_fields = fields_s;
+  report.seconds_extraction = extraction_s;
+  note("quad mesh");
+  return result;
+}
+
+} // namespace Deformation_aware_quad_meshing
+} // namespace CGAL
+
+#endif
