@@ -4,6 +4,8 @@
 
 #include <CGAL/Deformation_aware_quad_meshing/rosy_field.h>
 
+#include <numeric>
+
 namespace CGAL {
 namespace Deformation_aware_quad_meshing {
 
@@ -102,7 +104,40 @@ public:
   void smooth(int iterations, int threads) {
     gauss_seidel(m_l, iterations, threads, [&](std::size_t v) { update(v); });
   }
-  void init() { state = m_l.position; }
+  /// One consistent lattice on the coarsest level: breadth first from the
+  /// lowest vertex of each component, each vertex taking its parent's lattice
+  /// point moved nearest to itself. Independent starting phases would leave
+  /// dislocations (position singularities) that smoothing cannot remove.
+  void init() {
+    state = m_l.position;
+    std::vector<char> seen(m_l.size(), 0);
+    std::vector<std::size_t> queue;
+    // Start on a boundary corner, else on the boundary, so that the boundary
+    // constraint agrees with the initial phase.
+    std::vector<std::size_t> roots(m_l.size());
+    std::iota(roots.begin(), roots.end(), std::size_t(0));
+    auto rank = [&](std::size_t v) {
+      if (!m_boundary || !m_l.boundary[v]) return 2;
+      return is_corner((*m_boundary)[v]) ? 0 : 1;
+    };
+    std::stable_sort(roots.begin(), roots.end(), [&](std::size_t a, std::size_t b) { return rank(a) < rank(b); });
+    for (std::size_t root : roots) {
+      if (seen[root]) continue;
+      seen[root] = 1;
+      queue.assign(1, root);
+      for (std::size_t head = 0; head < queue.size(); ++head) {
+        const std::size_t i = queue[head];
+        for (std::size_t k = m_l.offsets[i]; k < m_l.offsets[i + 1]; ++k) {
+          const std::size_t j = m_l.neighbours[k];
+          if (seen[j]) continue;
+          seen[j] = 1;
+          const Eigen::Vector3d p = m_frames[j].project(state[i]);
+          state[j] = p + m_frames[j].translation(p, m_l.position[j]);
+          queue.push_back(j);
+        }
+      }
+    }
+  }
   void prolong(const Hierarchy_level& coarse, const std::vector<Eigen::Vector3d>& coarse_q) {
     state.assign(m_l.size(), Eigen::Vector3d::Zero());
     for (std::size_t c = 0; c < coarse.size(); ++c)

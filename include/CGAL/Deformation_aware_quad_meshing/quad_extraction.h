@@ -72,22 +72,54 @@ Work_mesh extract_quad_dominant(const Domain& d, const std::vector<Lattice_frame
     while (parent[x] != x) x = parent[x] = parent[parent[x]];
     return x;
   };
+  std::vector<Eigen::Vector3d> lattice_point = q;
+  auto lattice_length = [&](std::uint32_t a, std::uint32_t b) {
+    return frames[a].coordinates(frames[a].project(lattice_point[b]) - lattice_point[a]).norm();
+  };
+  auto try_collapse = [&](Work_mesh::Edge_index e) -> std::int64_t {
+    if (!CGAL::Euler::does_satisfy_link_condition(e, work)) return -1;
+    const std::uint32_t a = std::uint32_t(work.source(work.halfedge(e))), b = std::uint32_t(work.target(work.halfedge(e)));
+    const std::uint32_t s = std::uint32_t(CGAL::Euler::collapse_edge(e, work));
+    parent[a] = parent[b] = s;
+    return s;
+  };
   // A refused collapse may become possible once its neighbours have merged.
   for (int pass = 0; pass < 3; ++pass) {
     std::size_t refused = 0, done = 0;
     for (const auto& e : same_point) {
       const std::uint32_t a = find(e.first), b = find(e.second);
-      if (a == b) continue;
+      // Rounding is not transitive: clusters whose own lattice points differ
+      // (a chain of equal roundings across a singularity) stay apart.
+      if (a == b || lattice_length(a, b) >= 0.5) continue;
       const auto h = CGAL::halfedge(Work_mesh::Vertex_index(a), Work_mesh::Vertex_index(b), work);
       if (!h.second) continue;
-      if (!CGAL::Euler::does_satisfy_link_condition(CGAL::edge(h.first, work), work)) { ++refused; continue; }
-      const std::uint32_t s = std::uint32_t(CGAL::Euler::collapse_edge(CGAL::edge(h.first, work), work));
-      parent[a] = parent[b] = s;
-      ++done;
+      if (try_collapse(CGAL::edge(h.first, work)) < 0) ++refused;
+      else ++done;
     }
     report.collapsed_edges += done;
     report.refused_collapses = refused;
     if (refused == 0 || done == 0) break;
+  }
+
+  // Where two lattices meet out of phase (a seam of the position field) a
+  // lattice point can be split into nearby clusters: merge lattice vertices
+  // closer than half a lattice unit, shortest first (Instant Meshes removes
+  // such short edges too).
+  std::vector<std::pair<double, Work_mesh::Edge_index>> short_edges;
+  for (Work_mesh::Edge_index e : work.edges()) {
+    const double l = lattice_length(std::uint32_t(work.source(work.halfedge(e))), std::uint32_t(work.target(work.halfedge(e))));
+    if (l < 0.5) short_edges.push_back({l, e});
+  }
+  std::sort(short_edges.begin(), short_edges.end());
+  for (const auto& [l0, e] : short_edges) {
+    if (work.is_removed(e)) continue;
+    const std::uint32_t a = std::uint32_t(work.source(work.halfedge(e))), b = std::uint32_t(work.target(work.halfedge(e)));
+    if (lattice_length(a, b) >= 0.5) continue;
+    const Eigen::Vector3d mid = 0.5 * (lattice_point[a] + frames[a].project(lattice_point[b]));
+    const std::int64_t s = try_collapse(e);
+    if (s < 0) { ++report.refused_collapses; continue; }
+    lattice_point[std::size_t(s)] = mid;
+    ++report.collapsed_edges;
   }
 
   // Place each lattice vertex: its lattice point, brought onto the part of
@@ -108,7 +140,7 @@ Work_mesh extract_quad_dominant(const Domain& d, const std::vector<Lattice_frame
   const Work_kernel::Construct_projected_point_3 project;
   for (Work_mesh::Vertex_index v : work.vertices()) {
     const std::uint32_t s = std::uint32_t(v);
-    const Work_kernel::Point_3 target = to_point(q[s]);
+    const Work_kernel::Point_3 target = to_point(lattice_point[s]);
     double best = std::numeric_limits<double>::infinity();
     Work_kernel::Point_3 placed = work.point(v);
     auto consider = [&](const Work_kernel::Point_3& p) {
@@ -147,15 +179,25 @@ Work_mesh extract_quad_dominant(const Domain& d, const std::vector<Lattice_frame
     work.point(v) = placed;
   }
 
-  // Join triangle pairs across lattice diagonals into quads.
-  std::vector<Work_mesh::Halfedge_index> diagonals;
+  // Join triangle pairs across lattice diagonals into quads: an edge that is
+  // the longest of both its triangles and about sqrt(2) lattice units long,
+  // the most diagonal-looking first.
+  auto longest_of_face = [&](Work_mesh::Halfedge_index h, double l) {
+    for (auto g : CGAL::halfedges_around_face(h, work))
+      if (g != h && lattice_length(std::uint32_t(work.source(g)), std::uint32_t(work.target(g))) > l) return false;
+    return true;
+  };
+  std::vector<std::pair<double, Work_mesh::Halfedge_index>> diagonals;
   for (Work_mesh::Edge_index e : work.edges()) {
     if (work.is_border(e)) continue;
     const auto h = work.halfedge(e);
-    const Eigen::Vector2i o = offset(std::uint32_t(work.source(h)), std::uint32_t(work.target(h)));
-    if (std::abs(o.x()) == 1 && std::abs(o.y()) == 1) diagonals.push_back(h);
+    const double l = lattice_length(std::uint32_t(work.source(h)), std::uint32_t(work.target(h)));
+    if (l > 1.15 && l < 1.75 && CGAL::degree(work.face(h), work) == 3 && CGAL::degree(work.face(work.opposite(h)), work) == 3 &&
+        longest_of_face(h, l) && longest_of_face(work.opposite(h), l))
+      diagonals.push_back({std::abs(l - std::sqrt(2.)), h});
   }
-  for (Work_mesh::Halfedge_index h : diagonals)
+  std::stable_sort(diagonals.begin(), diagonals.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (const auto& [score, h] : diagonals)
     if (CGAL::degree(work.face(h), work) == 3 && CGAL::degree(work.face(work.opposite(h)), work) == 3)
       CGAL::Euler::join_face(h, work);
   work.collect_garbage();

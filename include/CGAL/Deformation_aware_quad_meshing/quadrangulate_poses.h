@@ -154,7 +154,10 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   internal::Work_mesh best;
   double best_error = std::numeric_limits<double>::infinity();
   double fields_s = seconds(t0), extraction_s = 0.;
-  for (int attempt = 0; attempt < 4; ++attempt) {
+  // Face count against h is a noisy power law (about h^-2): power-law steps
+  // until the target is bracketed, then bisection in log h.
+  double h_fine = 0., h_coarse = 0.;  // tried scales giving too many / too few faces
+  for (int attempt = 0; attempt < 10; ++attempt) {
     t0 = Clock::now();
     std::vector<Eigen::Vector3d> q;
     Position_field_report position = internal::solve_position_field(problem, cross, h, field_options.iterations,
@@ -175,7 +178,9 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
       report.extraction = extraction;
     }
     if (error <= 0.02 || count == 0.) break;
-    h *= std::sqrt(count / target);
+    if (count > target) h_fine = std::max(h_fine, h);
+    else h_coarse = h_coarse == 0. ? h : std::min(h_coarse, h);
+    h = h_fine > 0. && h_coarse > h_fine ? std::sqrt(h_fine * h_coarse) : h * std::sqrt(count / target);
   }
   note("position field and extraction");
 

@@ -129,7 +129,10 @@ inline Hierarchy_level coarsen(const Hierarchy_level& f) {
     }
     to_coarse[std::size_t(j)] = v;
     const double ai = f.area[i], aj = f.area[j], a = ai + aj;
-    l.position.push_back((ai * f.position[i] + aj * f.position[j]) / a);
+    // A merged vertex with one boundary child sits on the boundary, where the
+    // position field's boundary constraint applies at every level.
+    if (f.boundary[i] != f.boundary[j]) l.position.push_back(f.boundary[i] ? f.position[i] : f.position[j]);
+    else l.position.push_back((ai * f.position[i] + aj * f.position[j]) / a);
     Eigen::Vector3d n = ai * f.normal[i] + aj * f.normal[j];
     n = n.squaredNorm() > 0. ? Eigen::Vector3d(n.normalized()) : f.normal[i];
     l.normal.push_back(n);
