@@ -23,3 +23,17 @@ if(TARGET daqm)
   add_test(NAME cli.bad_option_fails COMMAND daqm metric ${arm} --combine nonsense)
   set_tests_properties(cli.bad_option_fails PROPERTIES WILL_FAIL TRUE FIXTURES_REQUIRED arm)
 endif()
+if(TARGET daqm)
+  add_test(NAME cli.remesh COMMAND daqm remesh ${arm} --faces 800 --out ${CMAKE_CURRENT_BINARY_DIR}/arm_quads.obj
+           --poses-out ${CMAKE_CURRENT_BINARY_DIR}/arm_quad_poses --report ${CMAKE_CURRENT_BINARY_DIR}/arm_remesh.json)
+  set_tests_properties(cli.remesh PROPERTIES FIXTURES_REQUIRED arm FIXTURES_SETUP arm_quads
+                       PASS_REGULAR_EXPRESSION "boundary edges / euler +0 / 2")
+  add_test(NAME cli.remesh_wrote_every_pose COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/arm_quad_poses/0003.obj)
+  set_tests_properties(cli.remesh_wrote_every_pose PROPERTIES FIXTURES_REQUIRED arm_quads PASS_REGULAR_EXPRESSION "f +[0-9]+ [0-9]+ [0-9]+ [0-9]+")
+  add_test(NAME cli.remesh_report_keys COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/arm_remesh.json)
+  set_tests_properties(cli.remesh_report_keys PROPERTIES FIXTURES_REQUIRED arm_quads
+                       PASS_REGULAR_EXPRESSION "\"euler_characteristic\": 2.*\"timings_s\".*\"extraction\"")
+  add_test(NAME cli.fields COMMAND daqm fields ${arm} --faces 800 --guidance none --out ${CMAKE_CURRENT_BINARY_DIR}/arm_xfields.ply
+           --report ${CMAKE_CURRENT_BINARY_DIR}/arm_xfields.json)
+  set_tests_properties(cli.fields PROPERTIES FIXTURES_REQUIRED arm PASS_REGULAR_EXPRESSION "index sum 8/4")
+endif()

@@ -153,37 +153,52 @@ TEST(CrossField, SharedDataEuclideanHasNoNaNAndEnergyDecreases) {
 }
 
 TEST(PositionField, PlaneWithAnisotropicMetricGivesAConsistentOblongLattice) {
-  Mesh mesh = make_plane(40);
-  Cross_maps maps(mesh);
-  const Eigen::Matrix3d g = Eigen::Vector3d(4., 1., 0.).asDiagonal();
-  maps.set_metric(mesh, g);
-  DAQM::compute_cross_field(mesh, maps.metric, maps.guidance, maps.cross);
-  auto q = mesh.add_property_map<Vertex, Eigen::Vector3d>("v:q", Eigen::Vector3d::Zero()).first;
-  const double cells = 200.;
-  const auto r = DAQM::compute_position_field(mesh, maps.metric, maps.guidance, maps.cross, q, cells);
-  const double h = r.lattice_scale;
-  EXPECT_NEAR(h, std::sqrt(2. / cells), 1e-9);  // g-area of the unit square is sqrt(det g) = 2
-  // World lattice steps: h |o| along x and h |o_perp| along y, i.e. 1/2 and 1 times the target.
-  const Eigen::Matrix2d S = Eigen::Vector2d(2., 1.).asDiagonal();  // sqrt(g) in the plane
-  auto perp = [&](const Eigen::Vector3d& o) {
-    const Eigen::Vector2d u = S * o.head<2>();
-    const Eigen::Vector2d p = S.inverse() * Eigen::Vector2d(-u.y(), u.x());
-    return Eigen::Vector3d(p.x(), p.y(), 0.);
-  };
-  std::size_t inconsistent = 0, edges = 0;
-  for (Vertex v : mesh.vertices()) {
-    const Eigen::Vector3d o = maps.cross[v];
-    const bool along_x = std::abs(o.x()) > std::abs(o.y());
-    EXPECT_NEAR((h * o).norm(), along_x ? 0.5 * h : h, 0.05 * h);
-    EXPECT_LT((q[v] - eig(mesh.point(v))).norm(), h);  // its lattice point stays near the vertex
-    // Neighbouring lattice points differ by an integer combination of the local lattice vectors.
-    Eigen::Matrix2d B;
-    B << h * o.head<2>(), h * perp(o).head<2>();
-    for (Vertex w : vertices_around_target(mesh.halfedge(v), mesh)) {
-      const Eigen::Vector2d c = B.inverse() * (q[w] - q[v]).head<2>();
-      ++edges;
-      if ((c - c.array().round().matrix()).cwiseAbs().maxCoeff() > 0.1) ++inconsistent;
+  // g = R diag(4, 1) R^T: at theta = 0 the square's boundary aligns the field,
+  // rotated metrics are guided along their first eigenvector instead.
+  for (const double theta : {0., 0.4, 1.1}) {
+    Mesh mesh = make_plane(40);
+    Cross_maps maps(mesh);
+    Eigen::Matrix3d R = Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Matrix3d g = R * Eigen::Vector3d(4., 1., 0.).asDiagonal() * R.transpose();
+    const Eigen::Vector3d e1 = R.col(0), e2 = R.col(1);
+    maps.set_metric(mesh, g);
+    if (theta != 0.)
+      for (Face f : mesh.faces()) maps.guidance[f] = {e1, 1.};
+    DAQM::compute_cross_field(mesh, maps.metric, maps.guidance, maps.cross, DAQM::parameters::boundary_alignment(theta == 0.));
+    auto q = mesh.add_property_map<Vertex, Eigen::Vector3d>("v:q", Eigen::Vector3d::Zero()).first;
+    const double cells = 200.;
+    const auto r = DAQM::compute_position_field(mesh, maps.metric, maps.guidance, maps.cross, q, cells,
+                                                DAQM::parameters::boundary_alignment(theta == 0.));
+    const double h = r.lattice_scale;
+    EXPECT_NEAR(h, std::sqrt(2. / cells), 1e-9);  // g-area of the unit square is sqrt(det g) = 2
+    // World lattice steps: h o along e1 and h o_perp along e2, i.e. 1/2 and 1 times the target.
+    const Eigen::Matrix2d S = (R.topLeftCorner<2, 2>() * Eigen::Vector2d(2., 1.).asDiagonal() * R.topLeftCorner<2, 2>().transpose());
+    auto perp = [&](const Eigen::Vector3d& o) {
+      const Eigen::Vector2d u = S * o.head<2>();
+      const Eigen::Vector2d p = S.inverse() * Eigen::Vector2d(-u.y(), u.x());
+      return Eigen::Vector3d(p.x(), p.y(), 0.);
+    };
+    std::size_t inconsistent = 0, edges = 0, misaligned = 0;
+    for (Vertex v : mesh.vertices()) {
+      const Eigen::Vector3d o = maps.cross[v];
+      const bool along_e1 = std::abs(o.dot(e1)) > std::abs(o.dot(e2));
+      misaligned += angle_mod_90(o, e1, Eigen::Vector3d::UnitZ()) > 0.03;
+      EXPECT_NEAR((h * o).norm(), along_e1 ? 0.5 * h : h, 0.05 * h) << "theta " << theta;
+      EXPECT_NEAR((h * perp(o)).norm(), along_e1 ? h : 0.5 * h, 0.05 * h) << "theta " << theta;
+      EXPECT_LT((q[v] - eig(mesh.point(v))).norm(), h);  // its lattice point stays near the vertex
+      // Neighbouring lattice points differ by an integer combination of the local lattice vectors.
+      Eigen::Matrix2d B;
+      B << h * o.head<2>(), h * perp(o).head<2>();
+      for (Vertex w : vertices_around_target(mesh.halfedge(v), mesh)) {
+        const Eigen::Vector2d c = B.inverse() * (q[w] - q[v]).head<2>();
+        ++edges;
+        if ((c - c.array().round().matrix()).cwiseAbs().maxCoeff() > 0.1) ++inconsistent;
+      }
     }
+    EXPECT_EQ(misaligned, 0u) << "theta " << theta;
+    EXPECT_LE(inconsistent, edges / 50) << inconsistent << " of " << edges << " edges, theta " << theta;
+    // Without boundaries to match the lattice is one consistent phase; sliding
+    // boundary constraints may leave a dislocation pair.
+    EXPECT_LE(r.singular_faces.size(), theta == 0. ? 4u : 0u) << "position singularities, theta " << theta;
   }
-  EXPECT_LE(inconsistent, edges / 50) << inconsistent << " of " << edges << " edges";
 }

@@ -7,11 +7,36 @@
 #include <chrono>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace daqm_tool {
 
 void add_example_poses_command(CLI::App& app);
 void add_metric_command(CLI::App& app);
+void add_remesh_command(CLI::App& app);
+void add_fields_command(CLI::App& app);
+
+/// Options shared by the commands that run the metric stage and the fields.
+struct Pipeline_options {
+  std::vector<std::string> poses;
+  std::string metric = "euclidean", combine = "max", guidance = "curvature";
+  double faces = 1000.;
+  int threads = 0, iterations = 20;
+  unsigned seed = 0;
+  bool quiet = false;
+};
+
+inline void add_pipeline_options(CLI::App* cmd, Pipeline_options& o) {
+  cmd->add_option("poses", o.poses, "Pose files (pose 0 first), a folder of them, or a .txt list")->required();
+  cmd->add_option("--faces", o.faces, "Faces of the final quad mesh")->capture_default_str()->check(CLI::Range(1., 1e9));
+  cmd->add_option("--metric", o.metric, "Pose metric")->capture_default_str()->check(CLI::IsMember({"euclidean", "uniform", "shape", "shape-squared"}));
+  cmd->add_option("--combine", o.combine, "Combiner of the pose metrics")->capture_default_str()->check(CLI::IsMember({"reference", "average", "max", "exact-max"}));
+  cmd->add_option("--guidance", o.guidance, "Orientation guidance")->capture_default_str()->check(CLI::IsMember({"curvature", "stretch", "none"}));
+  cmd->add_option("--iterations", o.iterations, "Smoothing sweeps per hierarchy level")->capture_default_str()->check(CLI::Range(1, 10000));
+  cmd->add_option("--seed", o.seed, "Random seed of the cross field")->capture_default_str();
+  cmd->add_option("--threads", o.threads, "Worker threads (0 = all cores; the result does not depend on it)")->capture_default_str()->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--quiet", o.quiet, "No progress line");
+}
 
 /// One progress line on stderr, refreshed in place, only for work that has
 /// already taken more than a second.

@@ -35,6 +35,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   daqm_tool::add_example_poses_command(app);
   daqm_tool::add_metric_command(app);
+  daqm_tool::add_remesh_command(app);
+  daqm_tool::add_fields_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

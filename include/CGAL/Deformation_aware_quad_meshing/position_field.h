@@ -230,6 +230,32 @@ Position_field_report compute_position_field(const TriangleMesh& mesh, FaceMetri
   return report;
 }
 
+/// \ingroup PkgDAQMRef
+/// Both fields at once on one hierarchy: `compute_cross_field()` then
+/// `compute_position_field()` without building the hierarchy twice.
+/// `number_of_faces` is the lattice cell count. Same named parameters.
+template <typename TriangleMesh, typename FaceMetricMap, typename FaceGuidanceMap, typename VertexCrossMap,
+          typename VertexPositionMap, typename NamedParameters = CGAL::parameters::Default_named_parameters>
+std::pair<Cross_field_report, Position_field_report>
+compute_fields(const TriangleMesh& mesh, FaceMetricMap face_metric_map, FaceGuidanceMap face_guidance_map,
+               VertexCrossMap vertex_cross_map, VertexPositionMap vertex_position_map, double number_of_faces,
+               const NamedParameters& np = CGAL::parameters::default_values()) {
+  if (!(number_of_faces > 0.)) throw std::invalid_argument("compute_fields: number_of_faces must be positive");
+  const internal::Cross_field_options o(np);
+  const internal::Field_problem<TriangleMesh> problem(mesh, internal::reference_point_map(mesh, np), face_metric_map,
+                                                      face_guidance_map);
+  std::vector<Eigen::Vector3d> cross, position;
+  const Cross_field_report cross_report = internal::solve_cross_field(problem, o, cross);
+  const double h = std::sqrt(internal::g_area(problem.domain, face_metric_map) / number_of_faces);
+  const Position_field_report position_report =
+      internal::solve_position_field(problem, cross, h, o.iterations, o.threads, o.align_boundary, position);
+  for (std::size_t v = 0; v < problem.domain.number_of_vertices(); ++v) {
+    put(vertex_cross_map, problem.domain.vertices[v], cross[v]);
+    put(vertex_position_map, problem.domain.vertices[v], position[v]);
+  }
+  return {cross_report, position_report};
+}
+
 } // namespace Deformation_aware_quad_meshing
 } // namespace CGAL
 

@@ -1,0 +1,132 @@
+// daqm remesh: poses in, one quad mesh with static connectivity out, in every pose.
+#include "commands.h"
+
+#include <CGAL/Deformation_aware_quad_meshing/quadrangulate_poses.h>
+#include <CGAL/Deformation_aware_quad_meshing/runtime_selection.h>
+
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+
+namespace DAQM = CGAL::Deformation_aware_quad_meshing;
+
+namespace daqm_tool {
+namespace {
+
+struct Remesh_options : Pipeline_options {
+  std::string out, poses_out, report;
+  bool quad_dominant = false;
+};
+
+using Mesh = DAQM::Pose_set<>::Mesh;
+using Clock = std::chrono::steady_clock;
+
+/// Counts a user checks first: irregular vertices are interior vertices of
+/// valence != 4 and boundary vertices of valence other than 3 (2 at corners).
+nlohmann::json mesh_counts(const Mesh& m) {
+  std::size_t quads = 0, boundary_edges = 0, irregular = 0;
+  for (auto f : m.faces()) quads += CGAL::degree(f, m) == 4;
+  for (auto e : m.edges()) boundary_edges += m.is_border(e);
+  for (auto v : m.vertices()) {
+    const std::size_t d = CGAL::degree(v, m);
+    irregular += m.is_border(v) ? (d != 3 && d != 2) : d != 4;
+  }
+  std::vector<Mesh::Halfedge_index> pinched;
+  CGAL::Polygon_mesh_processing::non_manifold_vertices(m, std::back_inserter(pinched));
+  // Surface_mesh cannot hold a non-manifold edge; pinched vertices are what remains to check.
+  return {{"faces", m.number_of_faces()}, {"quads", quads}, {"vertices", m.number_of_vertices()},
+          {"irregular_vertices", irregular}, {"boundary_edges", boundary_edges},
+          {"non_manifold_edges", 0}, {"non_manifold_vertices", pinched.size()},
+          {"euler_characteristic", long(m.number_of_vertices()) - long(m.number_of_edges()) + long(m.number_of_faces())}};
+}
+
+void write_mesh(const std::string& file, const Mesh& m) {
+  if (!CGAL::IO::write_polygon_mesh(file, m, CGAL::parameters::stream_precision(17)))
+    throw DAQM::Input_error("cannot write " + file);
+}
+
+void run_remesh(const Remesh_options& o) {
+  const auto t0 = Clock::now();
+  const DAQM::Pose_set<> poses = DAQM::read_pose_set(o.poses);
+  const double load_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  const Mesh& ref = poses.reference_mesh();
+
+  Progress_line progress(!o.quiet);
+  Mesh quad;
+  const auto result = DAQM::quadrangulate_poses(
+      ref, poses, quad,
+      DAQM::parameters::pose_metric(DAQM::Any_pose_metric(o.metric),
+      DAQM::parameters::extremal_combiner(DAQM::Any_combiner(o.combine),
+      DAQM::parameters::orientation_guidance(DAQM::Any_guidance(o.guidance),
+      DAQM::parameters::number_of_output_faces(o.faces,
+      DAQM::parameters::quad_dominant(o.quad_dominant,
+      DAQM::parameters::number_of_threads(o.threads,
+      DAQM::parameters::progress_callback(DAQM::Progress_callback(std::ref(progress)),
+      CGAL::parameters::random_seed(o.seed).number_of_iterations(o.iterations)))))))));
+  progress.finish();
+  const DAQM::Quadrangulation_report& r = result.report;
+
+  if (!o.out.empty()) write_mesh(o.out, quad);
+  if (!o.poses_out.empty()) {
+    std::filesystem::create_directories(o.poses_out);
+    Mesh moved = quad;
+    for (std::size_t i = 0; i < poses.number_of_poses(); ++i) {
+      DAQM::deform_to_pose(result.embedding, ref, poses.pose_point_map(i), moved, moved.points());
+      char name[32];
+      std::snprintf(name, sizeof name, "%04zu.obj", i);
+      write_mesh((std::filesystem::path(o.poses_out) / name).string(), moved);
+    }
+  }
+  const double total_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  const nlohmann::json counts = mesh_counts(quad);
+  if (!o.report.empty()) {
+    nlohmann::json j;
+    j["input"] = {{"poses", poses.number_of_poses()}, {"vertices", ref.number_of_vertices()}, {"faces", ref.number_of_faces()}};
+    j["options"] = {{"metric", o.metric}, {"combine", o.combine}, {"guidance", o.guidance}, {"faces", o.faces},
+                    {"quad_dominant", o.quad_dominant}, {"seed", o.seed}, {"threads", o.threads}};
+    j["output"] = counts;
+    j["fields"] = {{"refinement_levels", r.refinement_levels}, {"vertices", r.field_vertices},
+                   {"lattice_scale", r.position_field.lattice_scale}, {"sizing_attempts", r.sizing_attempts},
+                   {"cross_singularities", r.cross_field.singularities.size()},
+                   {"position_singularities", r.position_field.singular_faces.size()}};
+    j["extraction"] = {{"quads", r.extraction.quads}, {"triangles", r.extraction.triangles},
+                       {"other_faces", r.extraction.other_faces}, {"refused_collapses", r.extraction.refused_collapses}};
+    j["timings_s"] = {{"load", load_s}, {"metric", r.seconds_metric}, {"fields", r.seconds_fields},
+                      {"extraction", r.seconds_extraction}, {"total", total_s}};
+    std::ofstream out(o.report);
+    if (!out) throw DAQM::Input_error("cannot write report " + o.report);
+    out << j.dump(2) << '\n';
+  }
+  std::cout << std::left << std::setw(30) << "input poses / vertices / faces" << poses.number_of_poses() << " / "
+            << ref.number_of_vertices() << " / " << ref.number_of_faces() << '\n'
+            << std::setw(30) << "metric / combine / guidance" << o.metric << " / " << o.combine << " / " << o.guidance << '\n'
+            << std::setw(30) << "quad mesh faces / target" << counts["faces"] << " / " << o.faces << "  (quads "
+            << counts["quads"] << ", vertices " << counts["vertices"] << ", irregular " << counts["irregular_vertices"] << ")\n"
+            << std::setw(30) << "boundary edges / euler" << counts["boundary_edges"] << " / " << counts["euler_characteristic"]
+            << "  (input euler " << long(ref.number_of_vertices()) - long(ref.number_of_edges()) + long(ref.number_of_faces()) << ")\n"
+            << std::setw(30) << "time metric / fields / extract" << r.seconds_metric << " / " << r.seconds_fields << " / "
+            << r.seconds_extraction << " s (total " << total_s << " s)\n";
+  if (!o.out.empty()) std::cout << std::setw(30) << "quad mesh written to" << o.out << '\n';
+  if (!o.poses_out.empty()) std::cout << std::setw(30) << "every pose written to" << o.poses_out << '\n';
+}
+
+} // namespace
+
+void add_remesh_command(CLI::App& app) {
+  auto o = std::make_shared<Remesh_options>();
+  auto* cmd = app.add_subcommand("remesh", "One quad mesh with static connectivity for every pose (the whole pipeline)");
+  add_pipeline_options(cmd, *o);
+  cmd->add_flag("--quad-dominant", o->quad_dominant, "Keep the quad-dominant mesh (no midpoint subdivision)");
+  cmd->add_option("--out", o->out, "Quad mesh on pose 0 (OBJ, PLY, OFF)");
+  cmd->add_option("--poses-out", o->poses_out, "Folder for the quad mesh in every pose (0000.obj, ...)");
+  cmd->add_option("--report", o->report, "JSON report");
+  cmd->callback([o] { run_remesh(*o); });
+}
+
+} // namespace daqm_tool
