@@ -1,2 +1,4 @@
 add_executable(extremal_metric_example extremal_metric_example.cpp)
 target_link_libraries(extremal_metric_example PRIVATE Deformation_aware_quad_meshing)
+add_executable(cross_field_render cross_field_render.cpp)
+target_link_libraries(cross_field_render PRIVATE Deformation_aware_quad_meshing)

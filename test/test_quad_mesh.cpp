@@ -2,6 +2,7 @@
 #include "test_meshes.h"
 
 #include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
 
 using namespace daqm_test;
@@ -196,4 +197,36 @@ TEST(QuadMesh, SharedPoseSetsGiveValidQuadMeshesInEveryPose) {
       }
     }
   }
+}
+
+TEST(QuadMesh, SeveralComponentsEachKeepTheirTopology) {
+  Mesh two = make_sphere(1., 3);
+  const Mesh other = make_torus(1., 0.4, 48, 20);
+  std::vector<Vertex> map;
+  for (Vertex v : other.vertices()) map.push_back(two.add_vertex(Point(other.point(v).x() + 4., other.point(v).y(), other.point(v).z())));
+  for (Face f : other.faces()) {
+    std::vector<Vertex> c;
+    for (Vertex v : CGAL::vertices_around_face(other.halfedge(f), other)) c.push_back(map[std::size_t(v)]);
+    two.add_face(c);
+  }
+  const Poses poses(two);
+  Mesh quad;
+  DAQM::quadrangulate_poses(poses.reference_mesh(), poses, quad, static_options(1200));
+  const Topology t = topology(quad);
+  EXPECT_TRUE(t.valid);
+  EXPECT_EQ(t.quads, t.faces);
+  EXPECT_EQ(t.euler, 2 + 0);  // sphere 2, torus 0
+  std::vector<std::size_t> component(quad.number_of_faces());
+  auto fcm = CGAL::make_property_map(component);
+  EXPECT_EQ(CGAL::Polygon_mesh_processing::connected_components(quad, fcm), 2u);
+}
+
+TEST(QuadMesh, BadRequestsFailClearly) {
+  const Mesh tri = make_sphere(1., 2);
+  const Poses poses(tri);
+  Mesh quad;
+  EXPECT_THROW(DAQM::quadrangulate_poses(poses.reference_mesh(), poses, quad, static_options(0.)), std::invalid_argument);
+  DAQM::Quad_embedding<Mesh> e;  // made for no vertices
+  Mesh other = tri;
+  EXPECT_THROW(DAQM::deform_to_pose(e, tri, poses.pose_point_map(0), other, other.points()), std::invalid_argument);
 }

@@ -75,11 +75,17 @@ public:
   /// One world lattice point per vertex.
   std::vector<Eigen::Vector3d> state;
 
-  /// Neighbour j's lattice point seen from i: projected to i's plane and moved
-  /// by the lattice translation that brings it closest to q_i.
+  /// Neighbour j's lattice point seen from i. The lattices are compared near
+  /// the edge midpoint m (i's lattice point nearest to m, then j's nearest to
+  /// that one, each in its own tangent plane), so that rounding never works
+  /// across a long projection (on coarse levels of a curved surface neighbours
+  /// are cells apart) and a tie at m cannot pick points a cell apart.
   Eigen::Vector3d compatible(std::size_t i, std::size_t j) const {
-    const Eigen::Vector3d qj = m_frames[i].project(state[j]);
-    return qj + m_frames[i].translation(qj, state[i]);
+    const Eigen::Vector3d m = 0.5 * (m_l.position[i] + m_l.position[j]);
+    const Eigen::Vector3d qi_m = state[i] + m_frames[i].translation(state[i], m_frames[i].project(m));
+    const Eigen::Vector3d qj_m = state[j] + m_frames[j].translation(state[j], m_frames[j].project(qi_m));
+    const Eigen::Vector3d r = qj_m - qi_m;
+    return state[i] + r - m_frames[i].normal.dot(r) * m_frames[i].normal;
   }
   void update(std::size_t i) {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();

@@ -179,22 +179,22 @@ Work_mesh extract_quad_dominant(const Domain& d, const std::vector<Lattice_frame
     work.point(v) = placed;
   }
 
-  // Join triangle pairs across lattice diagonals into quads: an edge that is
-  // the longest of both its triangles and about sqrt(2) lattice units long,
-  // the most diagonal-looking first.
-  auto longest_of_face = [&](Work_mesh::Halfedge_index h, double l) {
-    for (auto g : CGAL::halfedges_around_face(h, work))
-      if (g != h && lattice_length(std::uint32_t(work.source(g)), std::uint32_t(work.target(g))) > l) return false;
-    return true;
+  // Join triangle pairs into quads where they make a lattice cell: both
+  // diagonals of the quad about sqrt(2) lattice units, its sides shorter; the
+  // most cell-like pairs first.
+  auto length = [&](Work_mesh::Vertex_index a, Work_mesh::Vertex_index b) {
+    return lattice_length(std::uint32_t(a), std::uint32_t(b));
   };
   std::vector<std::pair<double, Work_mesh::Halfedge_index>> diagonals;
   for (Work_mesh::Edge_index e : work.edges()) {
     if (work.is_border(e)) continue;
-    const auto h = work.halfedge(e);
-    const double l = lattice_length(std::uint32_t(work.source(h)), std::uint32_t(work.target(h)));
-    if (l > 1.15 && l < 1.75 && CGAL::degree(work.face(h), work) == 3 && CGAL::degree(work.face(work.opposite(h)), work) == 3 &&
-        longest_of_face(h, l) && longest_of_face(work.opposite(h), l))
-      diagonals.push_back({std::abs(l - std::sqrt(2.)), h});
+    const auto h = work.halfedge(e), o = work.opposite(h);
+    if (CGAL::degree(work.face(h), work) != 3 || CGAL::degree(work.face(o), work) != 3) continue;
+    const auto a = work.source(h), b = work.target(h), c = work.target(work.next(h)), d = work.target(work.next(o));
+    const double ab = length(a, b), cd = length(c, d);
+    const double side = std::max({length(b, c), length(c, a), length(a, d), length(d, b)});
+    if (ab > 1.1 && cd > 1.1 && side < std::min(ab, cd))
+      diagonals.push_back({std::abs(ab - std::sqrt(2.)) + std::abs(cd - std::sqrt(2.)), h});
   }
   std::stable_sort(diagonals.begin(), diagonals.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
   for (const auto& [score, h] : diagonals)
