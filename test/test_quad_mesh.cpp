@@ -159,13 +159,14 @@ TEST(QuadMesh, SameMeshForOneAndTwoThreads) {
 TEST(QuadMesh, SharedPoseSetsGiveValidQuadMeshesInEveryPose) {
   const std::string dir = shared_data_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
-  for (const std::string set : {"cube", "cylinder"}) {
+  for (const std::string set : {"cube", "cylinder", "cheburashka", "cat-poses", "lion-poses", "horse-gallop", "samba"}) {
+    if (!std::filesystem::is_directory(dir + "/" + set)) continue;
     const Poses poses = DAQM::read_pose_set({dir + "/" + set});
     const Mesh& ref = poses.reference_mesh();
     const Topology input = topology(ref);
     for (int combine = 0; combine < 2; ++combine) {
       Mesh quad;
-      const auto common = DAQM::parameters::number_of_output_faces(1000.);
+      const auto common = DAQM::parameters::number_of_output_faces(3000.);
       const auto r = combine == 0
                          ? DAQM::quadrangulate_poses(ref, poses, quad, DAQM::parameters::extremal_combiner(DAQM::Reference_combiner(), common))
                          : DAQM::quadrangulate_poses(ref, poses, quad, common);
@@ -175,7 +176,7 @@ TEST(QuadMesh, SharedPoseSetsGiveValidQuadMeshesInEveryPose) {
       EXPECT_EQ(t.quads, t.faces) << what;
       EXPECT_EQ(t.boundary_edges == 0, input.boundary_edges == 0) << what;
       EXPECT_EQ(t.euler, input.euler) << what;
-      EXPECT_NEAR(double(t.faces), 1000., 50.) << what;
+      EXPECT_NEAR(double(t.faces), 3000., 150.) << what;
       std::vector<Mesh::Halfedge_index> pinched;
       CGAL::Polygon_mesh_processing::non_manifold_vertices(quad, std::back_inserter(pinched));
       EXPECT_TRUE(pinched.empty()) << what;
