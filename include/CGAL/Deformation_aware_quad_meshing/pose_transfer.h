@@ -38,6 +38,7 @@ public:
     return CGAL::Polygon_mesh_processing::locate_with_AABB_tree(p, m_tree, m_mesh, CGAL::parameters::vertex_point_map(m_vpm));
   }
   const TriangleMesh& mesh() const { return m_mesh; }
+  VertexPointMap point_map() const { return m_vpm; }
 
 private:
   const TriangleMesh& m_mesh;
@@ -60,26 +61,36 @@ struct Quad_embedding {
 };
 
 /// \ingroup PkgDAQMRef
-/// Locates every vertex of `quad_mesh` on `reference_mesh` by closest point.
-/// Named parameters: `vertex_point_map` of the reference mesh.
-template <typename PolygonMesh, typename TriangleMesh, typename NamedParameters = CGAL::parameters::Default_named_parameters>
-Quad_embedding<TriangleMesh> embed_on_reference(const PolygonMesh& quad_mesh, const TriangleMesh& reference_mesh,
-                                                const NamedParameters& np = CGAL::parameters::default_values()) {
-  const auto vpm = internal::reference_point_map(reference_mesh, np);
-  const Reference_locator<TriangleMesh, std::decay_t<decltype(vpm)>> locator(reference_mesh, vpm);
+/// Locates every vertex of `quad_mesh` by closest point with an existing
+/// `Reference_locator` (one AABB tree for several queries or meshes).
+template <typename PolygonMesh, typename TriangleMesh, typename VertexPointMap>
+Quad_embedding<TriangleMesh> embed_with_locator(const PolygonMesh& quad_mesh,
+                                                const Reference_locator<TriangleMesh, VertexPointMap>& locator) {
+  using Point = typename Reference_locator<TriangleMesh, VertexPointMap>::Point_3;
   auto qim = CGAL::get_initialized_vertex_index_map(quad_mesh);
   auto qpm = get(CGAL::vertex_point, quad_mesh);
   Quad_embedding<TriangleMesh> e;
   e.locations.resize(CGAL::num_vertices(quad_mesh));
   for (auto v : CGAL::vertices(quad_mesh)) {
     const auto& p = get(qpm, v);
-    const typename decltype(locator)::Point_3 p3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    const Point p3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
     const auto loc = locator.locate(p3);
     e.locations[get(qim, v)] = {loc.first, {CGAL::to_double(loc.second[0]), CGAL::to_double(loc.second[1]), CGAL::to_double(loc.second[2])}};
-    const auto on = CGAL::Polygon_mesh_processing::construct_point(loc, reference_mesh, CGAL::parameters::vertex_point_map(vpm));
+    const auto on = CGAL::Polygon_mesh_processing::construct_point(loc, locator.mesh(),
+                                                                   CGAL::parameters::vertex_point_map(locator.point_map()));
     e.max_distance = std::max(e.max_distance, std::sqrt(CGAL::to_double(CGAL::squared_distance(on, p3))));
   }
   return e;
+}
+
+/// \ingroup PkgDAQMRef
+/// Locates every vertex of `quad_mesh` on `reference_mesh` by closest point.
+/// Named parameters: `vertex_point_map` of the reference mesh.
+template <typename PolygonMesh, typename TriangleMesh, typename NamedParameters = CGAL::parameters::Default_named_parameters>
+Quad_embedding<TriangleMesh> embed_on_reference(const PolygonMesh& quad_mesh, const TriangleMesh& reference_mesh,
+                                                const NamedParameters& np = CGAL::parameters::default_values()) {
+  const auto vpm = internal::reference_point_map(reference_mesh, np);
+  return embed_with_locator(quad_mesh, Reference_locator<TriangleMesh, std::decay_t<decltype(vpm)>>(reference_mesh, vpm));
 }
 
 /// \ingroup PkgDAQMRef

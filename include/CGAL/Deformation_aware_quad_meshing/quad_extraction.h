@@ -33,27 +33,36 @@ using Work_kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Work_mesh = CGAL::Surface_mesh<Work_kernel::Point_3>;
 
 inline Work_kernel::Point_3 to_point(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
-inline Eigen::Vector3d to_vector(const Work_kernel::Point_3& p) { return {p.x(), p.y(), p.z()}; }
+
+/// The triangles as a Surface_mesh (vertex i = point i); `describe(f)` names
+/// triangle f in the error thrown when it would make the mesh non-manifold.
+template <typename Describe>
+Work_mesh make_work_mesh(const std::vector<Eigen::Vector3d>& points,
+                         const std::vector<std::array<std::uint32_t, 3>>& triangles, const Describe& describe) {
+  Work_mesh m;
+  for (const Eigen::Vector3d& p : points) m.add_vertex(to_point(p));
+  for (std::size_t f = 0; f < triangles.size(); ++f) {
+    const auto& t = triangles[f];
+    if (m.add_face(Work_mesh::Vertex_index(t[0]), Work_mesh::Vertex_index(t[1]), Work_mesh::Vertex_index(t[2])) ==
+        Work_mesh::null_face())
+      throw Input_error(describe(f) + " makes the reference mesh non-manifold");
+  }
+  return m;
+}
 
 /// The extraction of section 6 as topology-preserving clustering: every
 /// reference edge whose endpoints round to the same lattice point (offset 0)
 /// is collapsed, in a fixed order, unless the collapse fails the link
 /// condition, so the result is a triangle mesh homeomorphic to the input whose
-/// vertices are lattice points; pairs of triangles sharing a lattice diagonal
-/// (offset (+-1, +-1)) are then joined into quads. Unlike tracing faces in the
+/// vertices are lattice points; pairs of triangles forming a lattice cell
+/// are then joined into quads. Unlike tracing faces in the
 /// lattice graph (Instant Meshes) this cannot leave holes or non-manifold edges.
 template <typename Domain>
 Work_mesh extract_quad_dominant(const Domain& d, const std::vector<Lattice_frame>& frames,
                                 const std::vector<Eigen::Vector3d>& q, Extraction_report& report) {
   const std::size_t nv = d.number_of_vertices();
-  Work_mesh work;
-  for (std::size_t v = 0; v < nv; ++v) work.add_vertex(to_point(d.reference_points[v]));
-  for (std::size_t f = 0; f < d.number_of_faces(); ++f) {
-    const auto& t = d.triangles[f];
-    if (work.add_face(Work_mesh::Vertex_index(t[0]), Work_mesh::Vertex_index(t[1]), Work_mesh::Vertex_index(t[2])) ==
-        Work_mesh::null_face())
-      throw Input_error("extraction: face " + std::to_string(f) + " makes the reference mesh non-manifold");
-  }
+  Work_mesh work = make_work_mesh(d.reference_points, d.triangles,
+                                  [](std::size_t f) { return "extraction: face " + std::to_string(f); });
   auto offset = [&](std::size_t a, std::size_t b) { return frames[a].offset(q[a], q[b]); };
 
   std::vector<std::pair<std::uint32_t, std::uint32_t>> same_point;

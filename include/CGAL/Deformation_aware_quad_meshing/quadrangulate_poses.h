@@ -127,14 +127,9 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   report.refinement_levels = internal::refinement_levels(domain, metric_of, h, std::size_t(1) << 24);
   const internal::Refined_triangles fine =
       internal::refine_midpoint(domain.reference_points, domain.triangles, report.refinement_levels);
-  internal::Work_mesh fine_mesh;
-  for (const Eigen::Vector3d& p : fine.points) fine_mesh.add_vertex(internal::to_point(p));
-  for (std::size_t f = 0; f < fine.triangles.size(); ++f) {
-    const auto& t = fine.triangles[f];
-    if (fine_mesh.add_face(internal::Work_mesh::Vertex_index(t[0]), internal::Work_mesh::Vertex_index(t[1]),
-                           internal::Work_mesh::Vertex_index(t[2])) == internal::Work_mesh::null_face())
-      throw Input_error("quadrangulate_poses: face " + std::to_string(fine.parent[f]) + " makes the reference mesh non-manifold");
-  }
+  const internal::Work_mesh fine_mesh = internal::make_work_mesh(fine.points, fine.triangles, [&](std::size_t f) {
+    return "quadrangulate_poses: face " + std::to_string(fine.parent[f]);
+  });
   std::vector<Eigen::Matrix3d> fine_metric(fine.triangles.size());
   std::vector<Guidance_direction> fine_guidance(fine.triangles.size());
   for (std::size_t f = 0; f < fine.triangles.size(); ++f) {
@@ -185,16 +180,22 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   note("position field and extraction");
 
   t0 = Clock::now();
+  // One AABB tree on pose 0 serves the projection of new points and the embedding.
+  const Reference_locator<TriangleMesh, std::decay_t<decltype(vpm)>> locator(reference_mesh, vpm);
   if (!quad_dominant) {
     CGAL::Subdivision_method_3::PQQ(best, CGAL::Linear_mask_3<internal::Work_mesh>(&best, get(CGAL::vertex_point, best)),
                                     CGAL::parameters::number_of_iterations(1));
     // New points are midpoints of chords: bring them back onto pose 0.
-    const Reference_locator<internal::Work_mesh> locator(fine_mesh);
-    for (auto v : best.vertices()) best.point(v) = locator.closest_point(best.point(v));
+    using Point = typename decltype(locator)::Point_3;
+    for (auto v : best.vertices()) {
+      const auto& p = best.point(v);
+      const Point c = locator.closest_point(Point(p.x(), p.y(), p.z()));
+      best.point(v) = internal::Work_kernel::Point_3(CGAL::to_double(c.x()), CGAL::to_double(c.y()), CGAL::to_double(c.z()));
+    }
   }
   report.faces = best.number_of_faces();
   CGAL::copy_face_graph(best, quad_mesh);
-  result.embedding = embed_on_reference(quad_mesh, reference_mesh, CGAL::parameters::vertex_point_map(vpm));
+  result.embedding = embed_with_locator(quad_mesh, locator);
   extraction_s += seconds(t0);
   report.seconds_fields = fields_s;
   report.seconds_extraction = extraction_s;
