@@ -19,6 +19,9 @@
 #include <CGAL/Deformation_aware_quad_meshing/quad_extraction.h>
 #include <CGAL/Deformation_aware_quad_meshing/pose_transfer.h>
 #include <CGAL/Deformation_aware_quad_meshing/quadrangulate_poses.h>
+#include <CGAL/Deformation_aware_quad_meshing/mesh_quality.h>
+#include <CGAL/Deformation_aware_quad_meshing/surface_distance.h>
+#include <CGAL/Deformation_aware_quad_meshing/evaluation.h>
 #include <CGAL/Deformation_aware_quad_meshing/example_poses.h>
 
 #endif

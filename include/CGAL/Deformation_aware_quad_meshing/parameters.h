@@ -33,6 +33,10 @@ DAQM_PARAMETER_TAG(extremal_combiner)
 DAQM_PARAMETER_TAG(orientation_guidance)
 DAQM_PARAMETER_TAG(number_of_output_faces)
 DAQM_PARAMETER_TAG(quad_dominant)
+DAQM_PARAMETER_TAG(face_count_tolerance)
+DAQM_PARAMETER_TAG(hausdorff_error_bound)
+DAQM_PARAMETER_TAG(maximum_embedding_distance)
+DAQM_PARAMETER_TAG(store_vertex_distances)
 #undef DAQM_PARAMETER_TAG
 } // namespace internal_np
 
@@ -80,6 +84,14 @@ DAQM_PARAMETER_FUNCTION(orientation_guidance)
 DAQM_PARAMETER_FUNCTION(number_of_output_faces)
 /// Output the quad-dominant mesh instead of its pure-quad subdivision (default false).
 DAQM_PARAMETER_FUNCTION(quad_dominant)
+/// Relative face-count error at which `quadrangulate_poses()` stops rescaling (default 0.02).
+DAQM_PARAMETER_FUNCTION(face_count_tolerance)
+/// Error bound of the Hausdorff distances of `evaluate_quad_mesh()`, relative to the bounding-box diagonal of pose 0 (default 1e-4).
+DAQM_PARAMETER_FUNCTION(hausdorff_error_bound)
+/// Largest distance of a quad vertex from pose 0 accepted by `evaluate_quad_mesh()` when it locates the mesh, relative to the bounding-box diagonal (default 0.01).
+DAQM_PARAMETER_FUNCTION(maximum_embedding_distance)
+/// Keep, per pose, the distance of every input vertex to the deformed quad mesh (default false).
+DAQM_PARAMETER_FUNCTION(store_vertex_distances)
 #undef DAQM_PARAMETER_FUNCTION
 } // namespace parameters
 

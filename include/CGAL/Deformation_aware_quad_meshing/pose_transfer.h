@@ -58,6 +58,7 @@ struct Quad_embedding {
   /// Largest distance from a quad vertex to the reference pose before locating
   /// it (0 up to rounding for meshes made by this package).
   double max_distance = 0.;
+  std::size_t farthest_vertex = 0;  ///< quad vertex index at `max_distance`
 };
 
 /// \ingroup PkgDAQMRef
@@ -78,7 +79,11 @@ Quad_embedding<TriangleMesh> embed_with_locator(const PolygonMesh& quad_mesh,
     e.locations[get(qim, v)] = {loc.first, {CGAL::to_double(loc.second[0]), CGAL::to_double(loc.second[1]), CGAL::to_double(loc.second[2])}};
     const auto on = CGAL::Polygon_mesh_processing::construct_point(loc, locator.mesh(),
                                                                    CGAL::parameters::vertex_point_map(locator.point_map()));
-    e.max_distance = std::max(e.max_distance, std::sqrt(CGAL::to_double(CGAL::squared_distance(on, p3))));
+    const double d = std::sqrt(CGAL::to_double(CGAL::squared_distance(on, p3)));
+    if (d > e.max_distance) {
+      e.max_distance = d;
+      e.farthest_vertex = std::size_t(get(qim, v));
+    }
   }
   return e;
 }
@@ -99,7 +104,7 @@ Quad_embedding<TriangleMesh> embed_on_reference(const PolygonMesh& quad_mesh, co
 /// mesh: the same connectivity in every pose.
 template <typename TriangleMesh, typename PosePointMap, typename PolygonMesh, typename QuadPointMap>
 void deform_to_pose(const Quad_embedding<TriangleMesh>& embedding, const TriangleMesh& reference_mesh,
-                    PosePointMap pose_point_map, PolygonMesh& quad_mesh, QuadPointMap quad_point_map) {
+                    PosePointMap pose_point_map, const PolygonMesh& quad_mesh, QuadPointMap quad_point_map) {
   using Point = typename boost::property_traits<QuadPointMap>::value_type;
   auto qim = CGAL::get_initialized_vertex_index_map(quad_mesh);
   if (embedding.locations.size() != CGAL::num_vertices(quad_mesh))

@@ -82,7 +82,7 @@ inline std::size_t final_face_count(const Work_mesh& m, bool quad_dominant) {
 /// (`Approximate_maximum_combiner()`), `orientation_guidance`
 /// (`Curvature_guidance()`), `number_of_output_faces` (1000; final faces,
 /// matched within a few percent), `quad_dominant` (false), `random_seed`,
-/// `number_of_iterations`, `guidance_weight`, `boundary_alignment`,
+/// `face_count_tolerance` (0.02), `number_of_iterations`, `guidance_weight`, `boundary_alignment`,
 /// `number_of_threads`, `progress_callback`, `vertex_point_map` (pose 0).
 template <typename TriangleMesh, typename PoseRange, typename PolygonMesh,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -96,6 +96,7 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   const auto guidance = internal::choose(np, internal_np::orientation_guidance_t{}, Curvature_guidance());
   const double target = internal::choose(np, internal_np::number_of_output_faces_t{}, 1000.);
   const bool quad_dominant = internal::choose(np, internal_np::quad_dominant_t{}, false);
+  const double tolerance = internal::choose(np, internal_np::face_count_tolerance_t{}, 0.02);
   const Progress_callback progress = internal::choose(np, internal_np::progress_callback_t{}, Progress_callback());
   if (!(target >= 1.)) throw std::invalid_argument("quadrangulate_poses: number_of_output_faces must be at least 1");
   const internal::Cross_field_options field_options(np);
@@ -172,7 +173,7 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
       report.position_field = std::move(position);
       report.extraction = extraction;
     }
-    if (error <= 0.02 || count == 0.) break;
+    if (error <= tolerance || count == 0.) break;
     if (count > target) h_fine = std::max(h_fine, h);
     else h_coarse = h_coarse == 0. ? h : std::min(h_coarse, h);
     h = h_fine > 0. && h_coarse > h_fine ? std::sqrt(h_fine * h_coarse) : h * std::sqrt(count / target);

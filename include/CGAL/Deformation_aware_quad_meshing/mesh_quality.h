@@ -1,0 +1,142 @@
+// Copyright (c) 2026 DAQM contributors. Header-only, C++17.
+#ifndef CGAL_DEFORMATION_AWARE_QUAD_MESHING_MESH_QUALITY_H
+#define CGAL_DEFORMATION_AWARE_QUAD_MESHING_MESH_QUALITY_H
+
+#include <CGAL/Deformation_aware_quad_meshing/internal/triangle_domain.h>
+
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <iterator>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Deformation_aware_quad_meshing {
+
+/// \ingroup PkgDAQMRef
+/// What a user of a quad mesher counts first.
+///
+/// Irregular vertices: interior vertices of valence other than 4, boundary
+/// vertices of valence other than 3, except boundary corners (valence 2),
+/// which are regular. A halfedge graph cannot hold a non-manifold edge, so
+/// `non_manifold_edges` is 0 for any mesh that loaded; pinched (non-manifold)
+/// vertices are counted.
+struct Mesh_element_counts {
+  std::size_t faces = 0, quads = 0, triangles = 0, other_faces = 0, vertices = 0, edges = 0;
+  std::size_t irregular_vertices = 0, boundary_edges = 0, non_manifold_edges = 0, non_manifold_vertices = 0;
+  long euler_characteristic = 0;
+};
+
+/// \ingroup PkgDAQMRef
+template <typename PolygonMesh>
+Mesh_element_counts count_mesh_elements(const PolygonMesh& mesh) {
+  Mesh_element_counts c;
+  for (auto f : CGAL::faces(mesh)) {
+    const std::size_t d = CGAL::degree(f, mesh);
+    ++c.faces;
+    c.quads += d == 4;
+    c.triangles += d == 3;
+    c.other_faces += d != 3 && d != 4;
+  }
+  for (auto e : CGAL::edges(mesh)) {
+    ++c.edges;
+    c.boundary_edges += CGAL::is_border(e, mesh);
+  }
+  for (auto v : CGAL::vertices(mesh)) {
+    ++c.vertices;
+    const std::size_t d = CGAL::degree(v, mesh);
+    const bool on_boundary = CGAL::is_border(v, mesh) != boost::none;
+    c.irregular_vertices += on_boundary ? (d != 3 && d != 2) : d != 4;
+  }
+  std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor> pinched;
+  CGAL::Polygon_mesh_processing::non_manifold_vertices(mesh, std::back_inserter(pinched));
+  c.non_manifold_vertices = pinched.size();
+  c.euler_characteristic = long(c.vertices) - long(c.edges) + long(c.faces);
+  return c;
+}
+
+/// \ingroup PkgDAQMRef
+/// Shape of the quads of a mesh in one embedding. Faces that are not quads
+/// are not measured (`quads` says how many were).
+///
+/// Corner angles are the angles between the two edges at each quad corner.
+/// The scaled Jacobian of a quad is the smallest, over its four corners, of
+/// (e_next x e_prev) . n / (|e_next| |e_prev|) with n the unit normal of the
+/// quad's diagonals: 1 for a rectangle, 0 for a degenerate corner, negative
+/// for a concave or folded one. A corner with a zero-length edge counts as
+/// angle 0 and scaled Jacobian 0.
+struct Quad_shape_statistics {
+  std::size_t quads = 0;
+  double corner_angle_deviation_mean_deg = 0.;  ///< mean of |angle - 90 deg| over corners
+  double corner_angle_deviation_p95_deg = 0.;   ///< 95th percentile of |angle - 90 deg|
+  double min_angle_deg = 0., max_angle_deg = 0.;
+  double scaled_jacobian_min = 0., scaled_jacobian_p5 = 0.;  ///< over quads
+};
+
+namespace internal {
+
+/// Lower percentile by rank (nearest rank), reorders `values`.
+inline double percentile(std::vector<double>& values, double fraction) {
+  if (values.empty()) return 0.;
+  const std::size_t k = std::min(values.size() - 1, std::size_t(std::floor(fraction * double(values.size() - 1) + 0.5)));
+  std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(k), values.end());
+  return values[k];
+}
+
+} // namespace internal
+
+/// \ingroup PkgDAQMRef
+/// Corner angles and scaled Jacobians of the quads of `mesh` at the points of `vpm`.
+template <typename PolygonMesh, typename VertexPointMap>
+Quad_shape_statistics quad_shape_statistics(const PolygonMesh& mesh, VertexPointMap vpm) {
+  constexpr double degrees = 180. / 3.14159265358979323846;
+  Quad_shape_statistics s;
+  std::vector<double> deviation, jacobian;
+  double min_angle = std::numeric_limits<double>::infinity(), max_angle = 0.;
+  for (auto f : CGAL::faces(mesh)) {
+    if (CGAL::degree(f, mesh) != 4) continue;
+    Eigen::Vector3d p[4];
+    int k = 0;
+    for (auto v : CGAL::vertices_around_face(CGAL::halfedge(f, mesh), mesh)) p[k++] = internal::to_eigen(get(vpm, v));
+    Eigen::Vector3d n = (p[2] - p[0]).cross(p[3] - p[1]);
+    if (n.norm() > 0.) n.normalize();
+    double quad_jacobian = std::numeric_limits<double>::infinity();
+    for (int c = 0; c < 4; ++c) {
+      const Eigen::Vector3d to_next = p[(c + 1) % 4] - p[c], to_prev = p[(c + 3) % 4] - p[c];
+      const double l = to_next.norm() * to_prev.norm();
+      double angle = 0., corner_jacobian = 0.;
+      if (l > 0.) {
+        angle = std::atan2(to_next.cross(to_prev).norm(), to_next.dot(to_prev)) * degrees;
+        corner_jacobian = to_next.cross(to_prev).dot(n) / l;
+      }
+      deviation.push_back(std::abs(angle - 90.));
+      min_angle = std::min(min_angle, angle);
+      max_angle = std::max(max_angle, angle);
+      quad_jacobian = std::min(quad_jacobian, corner_jacobian);
+    }
+    jacobian.push_back(quad_jacobian);
+  }
+  s.quads = jacobian.size();
+  if (!s.quads) return s;
+  double sum = 0.;
+  for (double d : deviation) sum += d;
+  s.corner_angle_deviation_mean_deg = sum / double(deviation.size());
+  s.corner_angle_deviation_p95_deg = internal::percentile(deviation, 0.95);
+  s.min_angle_deg = min_angle;
+  s.max_angle_deg = max_angle;
+  s.scaled_jacobian_min = *std::min_element(jacobian.begin(), jacobian.end());
+  s.scaled_jacobian_p5 = internal::percentile(jacobian, 0.05);
+  return s;
+}
+
+} // namespace Deformation_aware_quad_meshing
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,181 @@
+// Copyright (c) 2026 DAQM contributors. Header-only, C++17.
+#ifndef CGAL_DEFORMATION_AWARE_QUAD_MESHING_SURFACE_DISTANCE_H
+#define CGAL_DEFORMATION_AWARE_QUAD_MESHING_SURFACE_DISTANCE_H
+
+#include <CGAL/Deformation_aware_quad_meshing/mesh_quality.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/distance.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <array>
+#include <vector>
+
+namespace CGAL {
+namespace Deformation_aware_quad_meshing {
+
+/// \ingroup PkgDAQMRef
+/// Distances between two triangulated surfaces A and B.
+struct Surface_distance {
+  double hausdorff = 0.;  ///< max(a_to_b, b_to_a)
+  double a_to_b = 0.;     ///< one-sided Hausdorff distance from A to B
+  double b_to_a = 0.;
+  double mean = 0.;       ///< mean of the two one-sided mean distances
+  double error_bound = 0.;  ///< absolute error bound of the three Hausdorff distances
+};
+
+/// \ingroup PkgDAQMRef
+/// How `surface_distance()` measures.
+///
+/// Hausdorff distances come from CGAL's
+/// `Polygon_mesh_processing::bounded_error_Hausdorff_distance()`: each is
+/// within `error_bound` of the true distance between the two triangle meshes.
+/// Mean distances are area-weighted averages over about `samples` points on
+/// each mesh (centroids of a regular subdivision of every triangle), each
+/// measured to the other mesh through an AABB tree; deterministic.
+struct Surface_distance_options {
+  double error_bound = 1e-4;
+  std::size_t samples = 20000;
+};
+
+namespace internal {
+
+using Distance_kernel = CGAL::Epick;
+using Distance_mesh = CGAL::Surface_mesh<Distance_kernel::Point_3>;
+
+template <typename TriangleMesh, typename VertexPointMap>
+class Triangle_distance_tree {
+public:
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VertexPointMap>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Distance_kernel, Primitive>>;
+  Triangle_distance_tree(const TriangleMesh& mesh, VertexPointMap vpm) {
+    m_tree.insert(CGAL::faces(mesh).first, CGAL::faces(mesh).second, mesh, vpm);
+    m_tree.accelerate_distance_queries();
+  }
+  template <typename Point>
+  double distance(const Point& p) const {
+    const Distance_kernel::Point_3 q(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+    return std::sqrt(m_tree.squared_distance(q));
+  }
+
+private:
+  Tree m_tree;
+};
+
+/// Area-weighted mean distance of `from` to `to_tree` by midpoint
+/// quadrature: each triangle is cut into m x m similar sub-triangles (m from
+/// its share of `samples`) and the distance is taken at their centroids.
+/// PMP's random sampling is not used here because it draws the point inside
+/// each triangle from CGAL's global default generator, whatever the seed:
+/// neither reproducible nor safe when poses run in parallel.
+template <typename TriangleMesh, typename VertexPointMap, typename Tree>
+double mean_distance(const TriangleMesh& from, VertexPointMap vpm, const Tree& to_tree, std::size_t samples) {
+  std::vector<std::array<Eigen::Vector3d, 3>> triangles;
+  std::vector<double> areas;
+  double total = 0.;
+  for (auto f : CGAL::faces(from)) {
+    std::array<Eigen::Vector3d, 3> t;
+    int k = 0;
+    for (auto v : CGAL::vertices_around_face(CGAL::halfedge(f, from), from)) t[k++] = to_eigen(get(vpm, v));
+    areas.push_back(0.5 * (t[1] - t[0]).cross(t[2] - t[0]).norm());
+    triangles.push_back(t);
+    total += areas.back();
+  }
+  if (!(total > 0.)) return 0.;
+  double sum = 0.;
+  for (std::size_t f = 0; f < triangles.size(); ++f) {
+    const auto& t = triangles[f];
+    const int m = std::max(1, int(std::ceil(std::sqrt(double(samples) * areas[f] / total))));
+    const Eigen::Vector3d du = (t[1] - t[0]) / m, dv = (t[2] - t[0]) / m;
+    double face_sum = 0.;
+    for (int i = 0; i < m; ++i)
+      for (int j = 0; i + j < m; ++j) {
+        const Eigen::Vector3d corner = t[0] + double(i) * du + double(j) * dv;
+        const Eigen::Vector3d up = corner + (du + dv) / 3.;  // centroid of the upright sub-triangle
+        face_sum += to_tree.distance(Distance_kernel::Point_3(up.x(), up.y(), up.z()));
+        if (i + j + 1 < m) {  // the inverted one beside it
+          const Eigen::Vector3d down = corner + 2. * (du + dv) / 3.;
+          face_sum += to_tree.distance(Distance_kernel::Point_3(down.x(), down.y(), down.z()));
+        }
+      }
+    sum += areas[f] * face_sum / double(m * m);
+  }
+  return sum / total;
+}
+
+} // namespace internal
+
+/// \ingroup PkgDAQMRef
+/// Two-sided distances between triangle meshes `a` and `b` at the points of
+/// `vpm_a` and `vpm_b` (see `Surface_distance_options`). Sequential: it is
+/// called once per pose, and poses run in parallel.
+template <typename TriangleMeshA, typename VertexPointMapA, typename TriangleMeshB, typename VertexPointMapB>
+Surface_distance surface_distance(const TriangleMeshA& a, VertexPointMapA vpm_a, const TriangleMeshB& b,
+                                  VertexPointMapB vpm_b, const Surface_distance_options& o = {}) {
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  Surface_distance d;
+  d.error_bound = o.error_bound;
+  const auto np_a = CGAL::parameters::vertex_point_map(vpm_a).geom_traits(internal::Distance_kernel());
+  const auto np_b = CGAL::parameters::vertex_point_map(vpm_b).geom_traits(internal::Distance_kernel());
+  d.a_to_b = PMP::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(a, b, o.error_bound, np_a, np_b);
+  d.b_to_a = PMP::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(b, a, o.error_bound, np_b, np_a);
+  d.hausdorff = std::max(d.a_to_b, d.b_to_a);
+  const internal::Triangle_distance_tree<TriangleMeshA, VertexPointMapA> tree_a(a, vpm_a);
+  const internal::Triangle_distance_tree<TriangleMeshB, VertexPointMapB> tree_b(b, vpm_b);
+  d.mean = 0.5 * (internal::mean_distance(a, vpm_a, tree_b, o.samples) + internal::mean_distance(b, vpm_b, tree_a, o.samples));
+  return d;
+}
+
+/// \ingroup PkgDAQMRef
+/// `surface_distance()` for meshes with their own points.
+template <typename TriangleMeshA, typename TriangleMeshB>
+Surface_distance surface_distance(const TriangleMeshA& a, const TriangleMeshB& b, const Surface_distance_options& o = {}) {
+  return surface_distance(a, get(CGAL::vertex_point, a), b, get(CGAL::vertex_point, b), o);
+}
+
+/// \ingroup PkgDAQMRef
+/// A triangle mesh of the faces of `mesh` at `points` (indexed by the vertex
+/// index map): quads split along their shorter diagonal, larger faces fanned
+/// from their first vertex. A triangle that would make the result
+/// non-manifold gets its own copies of its vertices: distances are unchanged.
+template <typename PolygonMesh, typename Point>
+internal::Distance_mesh triangulate_along_shorter_diagonals(const PolygonMesh& mesh, const std::vector<Point>& points) {
+  using Mesh = internal::Distance_mesh;
+  Mesh t;
+  auto to_point = [](const Point& p) {
+    return Mesh::Point(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  };
+  for (const auto& p : points) t.add_vertex(to_point(p));
+  auto vim = CGAL::get_initialized_vertex_index_map(mesh);
+  auto add = [&](Mesh::Vertex_index a, Mesh::Vertex_index b, Mesh::Vertex_index c) {
+    if (t.add_face(a, b, c) != Mesh::null_face()) return;
+    t.add_face(t.add_vertex(t.point(a)), t.add_vertex(t.point(b)), t.add_vertex(t.point(c)));
+  };
+  std::vector<Mesh::Vertex_index> f_vertices;
+  for (auto f : CGAL::faces(mesh)) {
+    f_vertices.clear();
+    for (auto v : CGAL::vertices_around_face(CGAL::halfedge(f, mesh), mesh))
+      f_vertices.push_back(Mesh::Vertex_index(Mesh::size_type(get(vim, v))));
+    const auto& q = f_vertices;
+    if (q.size() == 4) {
+      if (CGAL::squared_distance(t.point(q[0]), t.point(q[2])) <= CGAL::squared_distance(t.point(q[1]), t.point(q[3]))) {
+        add(q[0], q[1], q[2]);
+        add(q[0], q[2], q[3]);
+      } else {
+        add(q[1], q[2], q[3]);
+        add(q[1], q[3], q[0]);
+      }
+    } else {
+      for (std::size_t k = 1; k + 1 < q.size(); ++k) add(q[0], q[k], q[k + 1]);
+    }
+  }
+  return t;
+}
+
+} // namespace Deformation_aware_quad_meshing
+} // namespace CGAL
+
+#endif

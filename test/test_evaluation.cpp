@@ -1,0 +1,157 @@
+// Evaluation (issue 5): distances, quad shape, counts, and the paper's claim on shared data.
+#include "test_meshes.h"
+
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+
+using namespace daqm_test;
+
+namespace {
+
+/// n x n quads of the parallelogram spanned by (1,0,0) and (shear,1,0), side `size`.
+Mesh make_quad_grid(int n, double shear = 0., double size = 1.) {
+  Mesh m;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) m.add_vertex(Point(size * (double(i) + shear * j) / n, size * double(j) / n, 0.));
+  auto v = [&](int i, int j) { return Vertex(std::uint32_t(j * (n + 1) + i)); };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) m.add_face(v(i, j), v(i + 1, j), v(i + 1, j + 1), v(i, j + 1));
+  return m;
+}
+
+Mesh moved_along_normals(const Mesh& m, double delta) {
+  Mesh out = m;
+  auto normals = out.add_property_map<Vertex, CGAL::Epick::Vector_3>("v:n").first;
+  CGAL::Polygon_mesh_processing::compute_vertex_normals(m, normals);
+  for (Vertex v : out.vertices()) out.point(v) = m.point(v) + delta * normals[v];
+  return out;
+}
+
+} // namespace
+
+TEST(Evaluation, HausdorffOfAMeshToItselfIsZero) {
+  for (const Mesh& m : {make_plane(20), make_sphere(1., 3)}) {
+    const DAQM::Surface_distance d = DAQM::surface_distance(m, m);
+    EXPECT_LE(d.hausdorff, d.error_bound);
+    EXPECT_LT(d.mean, 1e-12);
+  }
+}
+
+TEST(Evaluation, HausdorffToAnOffsetCopyIsTheOffset) {
+  const double delta = 0.03;
+  // A plane moved along its normal: exactly delta everywhere.
+  const Mesh plane = make_plane(20);
+  DAQM::Surface_distance_options o;
+  o.error_bound = 1e-5;
+  const DAQM::Surface_distance d = DAQM::surface_distance(plane, moved_along_normals(plane, delta), o);
+  EXPECT_NEAR(d.hausdorff, delta, o.error_bound);
+  EXPECT_NEAR(d.a_to_b, delta, o.error_bound);
+  EXPECT_NEAR(d.mean, delta, 1e-9);
+  // A sphere: its inscribed facets sit up to r(1 - cos) inside, so 2 % slack.
+  const Mesh sphere = make_sphere(1., 4);
+  const DAQM::Surface_distance s = DAQM::surface_distance(sphere, moved_along_normals(sphere, delta), o);
+  EXPECT_NEAR(s.hausdorff, delta, 0.02 * delta);
+  EXPECT_NEAR(s.mean, delta, 0.02 * delta);
+}
+
+TEST(Evaluation, CornerAnglesAndScaledJacobiansOfGrids) {
+  const Mesh square = make_quad_grid(6);
+  const DAQM::Quad_shape_statistics s = DAQM::quad_shape_statistics(square, square.points());
+  EXPECT_EQ(s.quads, 36u);
+  EXPECT_NEAR(s.corner_angle_deviation_mean_deg, 0., 1e-9);
+  EXPECT_NEAR(s.corner_angle_deviation_p95_deg, 0., 1e-9);
+  EXPECT_NEAR(s.min_angle_deg, 90., 1e-9);
+  EXPECT_NEAR(s.max_angle_deg, 90., 1e-9);
+  EXPECT_NEAR(s.scaled_jacobian_min, 1., 1e-12);
+  EXPECT_NEAR(s.scaled_jacobian_p5, 1., 1e-12);
+
+  // Shear 1/sqrt(3): corners of 60 and 120 degrees, scaled Jacobian sin 60.
+  const Mesh sheared = make_quad_grid(6, 1. / std::sqrt(3.));
+  const DAQM::Quad_shape_statistics p = DAQM::quad_shape_statistics(sheared, sheared.points());
+  EXPECT_NEAR(p.min_angle_deg, 60., 1e-9);
+  EXPECT_NEAR(p.max_angle_deg, 120., 1e-9);
+  EXPECT_NEAR(p.corner_angle_deviation_mean_deg, 30., 1e-9);
+  EXPECT_NEAR(p.corner_angle_deviation_p95_deg, 30., 1e-9);
+  EXPECT_NEAR(p.scaled_jacobian_min, std::sqrt(3.) / 2., 1e-12);
+
+  // A concave quad and a folded (bow-tie) one never count as good.
+  Mesh bad;
+  const Vertex a = bad.add_vertex(Point(0, 0, 0)), b = bad.add_vertex(Point(2, 0, 0)), c = bad.add_vertex(Point(0.5, 0.5, 0)),
+               d = bad.add_vertex(Point(0, 2, 0));
+  bad.add_face(a, b, c, d);
+  EXPECT_LT(DAQM::quad_shape_statistics(bad, bad.points()).scaled_jacobian_min, 0.);
+  bad.point(c) = Point(0, 1, 0);
+  bad.point(d) = Point(1, 1, 0);  // now a bow-tie
+  EXPECT_LT(DAQM::quad_shape_statistics(bad, bad.points()).scaled_jacobian_min, 0.);
+}
+
+TEST(Evaluation, CountsFollowTheDocumentedIrregularRule) {
+  const DAQM::Mesh_element_counts c = DAQM::count_mesh_elements(make_quad_grid(4));
+  EXPECT_EQ(c.faces, 16u);
+  EXPECT_EQ(c.quads, 16u);
+  EXPECT_EQ(c.vertices, 25u);
+  EXPECT_EQ(c.boundary_edges, 16u);
+  EXPECT_EQ(c.irregular_vertices, 0u);  // corners have valence 2, other boundary vertices 3
+  EXPECT_EQ(c.euler_characteristic, 1);
+  const DAQM::Mesh_element_counts t = DAQM::count_mesh_elements(make_sphere(1., 1));
+  EXPECT_EQ(t.triangles, t.faces);
+  EXPECT_EQ(t.irregular_vertices, t.vertices);  // valences 5 and 6
+}
+
+TEST(Evaluation, AQuadGridFollowsAnAffinePoseWithKnownAngles) {
+  // Reference: the triangulated unit square; pose 1 shears it, x += 0.5 y.
+  const Mesh tri = make_plane(8);
+  Poses poses(tri);
+  poses.add_pose(deformed(tri, [](const Eigen::Vector3d& p) { return Eigen::Vector3d(p.x() + 0.5 * p.y(), p.y(), p.z()); }),
+                 "sheared");
+  const Mesh quad = make_quad_grid(5);
+  for (int threads : {1, 2}) {
+    const DAQM::Quad_mesh_evaluation e =
+        DAQM::evaluate_quad_mesh(poses.reference_mesh(), poses, quad, DAQM::parameters::number_of_threads(threads));
+    ASSERT_EQ(e.poses.size(), 2u);
+    EXPECT_NEAR(e.bounding_box_diagonal, std::sqrt(2.), 1e-12);
+    EXPECT_LT(e.embedding_distance, 1e-12);
+    for (const auto& p : e.poses) EXPECT_LE(p.distance.hausdorff, p.distance.error_bound + 1e-12);  // planar: exact
+    EXPECT_NEAR(e.poses[0].shape.corner_angle_deviation_mean_deg, 0., 1e-9);
+    const double acute = std::acos(0.5 / std::sqrt(1.25)) * 180. / 3.14159265358979323846;
+    EXPECT_NEAR(e.poses[1].shape.min_angle_deg, acute, 1e-6);
+    EXPECT_NEAR(e.poses[1].shape.corner_angle_deviation_mean_deg, 90. - acute, 1e-6);
+    EXPECT_NEAR(e.worst.shape.corner_angle_deviation_mean_deg, 90. - acute, 1e-6);
+    EXPECT_NEAR(e.poses[1].shape.scaled_jacobian_min, 1. / std::sqrt(1.25), 1e-9);
+  }
+}
+
+TEST(Evaluation, AMeshOffTheReferenceIsRefusedOrItsDistanceReported) {
+  const Mesh tri = make_plane(8);
+  const Poses poses(tri);
+  Mesh lifted = make_quad_grid(4);
+  for (Vertex v : lifted.vertices()) lifted.point(v) = lifted.point(v) + CGAL::Epick::Vector_3(0, 0, 0.5);
+  try {
+    DAQM::evaluate_quad_mesh(poses.reference_mesh(), poses, lifted);
+    ADD_FAILURE() << "a mesh 0.5 above the reference was accepted";
+  } catch (const DAQM::Input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("does not lie on reference pose 0"), std::string::npos) << e.what();
+  }
+  // Slightly off (0.1 % of the diagonal): accepted, snapped, distance reported.
+  for (Vertex v : lifted.vertices()) lifted.point(v) = Point(lifted.point(v).x(), lifted.point(v).y(), 0.001);
+  const DAQM::Quad_mesh_evaluation e = DAQM::evaluate_quad_mesh(poses.reference_mesh(), poses, lifted);
+  EXPECT_NEAR(e.embedding_distance, 0.001, 1e-12);
+  EXPECT_LE(e.worst.distance.hausdorff, e.worst.distance.error_bound + 1e-12);
+}
+
+TEST(Evaluation, VertexDistancesMatchTheHausdorffDistance) {
+  // Quads on a sphere: the input vertices farthest from the quad mesh give the
+  // pose-to-quad Hausdorff distance up to the sampling of the input.
+  const Mesh sphere = make_sphere(1., 4);
+  const Poses poses(sphere);
+  Mesh quad;
+  const auto q = DAQM::quadrangulate_poses(poses.reference_mesh(), poses, quad, DAQM::parameters::number_of_output_faces(600));
+  const DAQM::Quad_mesh_evaluation e = DAQM::evaluate_quad_mesh(poses.reference_mesh(), poses, quad, q.embedding,
+                                                                DAQM::parameters::store_vertex_distances(true));
+  const auto& d = e.poses[0].input_vertex_distance;
+  ASSERT_EQ(d.size(), sphere.number_of_vertices());
+  const double farthest = *std::max_element(d.begin(), d.end());
+  EXPECT_GT(farthest, 0.);
+  EXPECT_LE(farthest, e.poses[0].distance.b_to_a + e.poses[0].distance.error_bound);
+  EXPECT_GT(farthest, 0.5 * e.poses[0].distance.b_to_a);
+  EXPECT_EQ(e.counts.quads, e.counts.faces);
+}
