@@ -5,3 +5,7 @@ target_compile_definitions(bench_metric_throughput PRIVATE DAQM_DEFAULT_DATA_DIR
 add_executable(bench_remesh remesh.cpp)
 target_link_libraries(bench_remesh PRIVATE Deformation_aware_quad_meshing)
 target_compile_definitions(bench_remesh PRIVATE DAQM_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+find_package(CLI11 REQUIRED)
+add_executable(bench_experiments experiments.cpp)
+target_link_libraries(bench_experiments PRIVATE Deformation_aware_quad_meshing CLI11::CLI11)
+target_compile_definitions(bench_experiments PRIVATE DAQM_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

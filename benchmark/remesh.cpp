@@ -4,7 +4,6 @@
 // binary. Prints a Markdown table; run by hand, timings are noisy.
 #include <CGAL/deformation_aware_quad_meshing.h>
 
-#include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
@@ -20,24 +19,6 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-struct Counts { std::size_t faces = 0, quads = 0, irregular = 0, boundary = 0, pinched = 0; long euler = 0; };
-
-Counts count(const Mesh& m) {
-  Counts c;
-  c.faces = m.number_of_faces();
-  for (auto f : m.faces()) c.quads += CGAL::degree(f, m) == 4;
-  for (auto e : m.edges()) c.boundary += m.is_border(e);
-  for (auto v : m.vertices()) {
-    const std::size_t d = CGAL::degree(v, m);
-    c.irregular += m.is_border(v) ? (d != 3 && d != 2) : d != 4;
-  }
-  std::vector<Mesh::Halfedge_index> pinched;
-  CGAL::Polygon_mesh_processing::non_manifold_vertices(m, std::back_inserter(pinched));
-  c.pinched = pinched.size();
-  c.euler = long(m.number_of_vertices()) - long(m.number_of_edges()) + long(m.number_of_faces());
-  return c;
-}
-
 long euler(const Mesh& m) { return long(m.number_of_vertices()) - long(m.number_of_edges()) + long(m.number_of_faces()); }
 
 void row(const std::string& name, const DAQM::Pose_set<>& poses, double faces, const char* combine) {
@@ -49,10 +30,11 @@ void row(const std::string& name, const DAQM::Pose_set<>& poses, double faces, c
       DAQM::parameters::extremal_combiner(DAQM::Any_combiner(combine),
                                           DAQM::parameters::number_of_output_faces(faces)));
   const double total = std::chrono::duration<double>(Clock::now() - t0).count();
-  const Counts c = count(quad);
-  const bool valid = CGAL::is_valid_polygon_mesh(quad) && c.pinched == 0 && c.euler == euler(ref) && c.quads == c.faces;
+  const DAQM::Mesh_element_counts c = DAQM::count_mesh_elements(quad);
+  const bool valid = CGAL::is_valid_polygon_mesh(quad) && c.non_manifold_vertices == 0 &&
+                     c.euler_characteristic == euler(ref) && c.quads == c.faces;
   std::printf("| %s | %zu x %zu | %s | %.0f | %zu | %zu | %s | %.2f | %.2f | %.2f | %.2f |", name.c_str(),
-              ref.number_of_faces(), poses.number_of_poses(), combine, faces, c.faces, c.irregular, valid ? "yes" : "NO",
+              ref.number_of_faces(), poses.number_of_poses(), combine, faces, c.faces, c.irregular_vertices, valid ? "yes" : "NO",
               r.report.seconds_metric, r.report.seconds_fields, r.report.seconds_extraction, total);
   if (const char* im = std::getenv("INSTANT_MESHES")) {
     const std::string in = "/tmp/daqm_bench_in.obj", out = "/tmp/daqm_bench_im.obj";
@@ -63,8 +45,8 @@ void row(const std::string& name, const DAQM::Pose_set<>& poses, double faces, c
     const double im_s = std::chrono::duration<double>(Clock::now() - t1).count();
     Mesh imq;
     if (status == 0 && CGAL::IO::read_polygon_mesh(out, imq)) {
-      const Counts ci = count(imq);
-      std::printf(" IM %.2f s, %zu faces, %zu irregular, ratio %.2f |", im_s, ci.faces, ci.irregular, total / im_s);
+      const DAQM::Mesh_element_counts ci = DAQM::count_mesh_elements(imq);
+      std::printf(" IM %.2f s, %zu faces, %zu irregular, ratio %.2f |", im_s, ci.faces, ci.irregular_vertices, total / im_s);
     } else {
       std::printf(" IM failed |");
     }

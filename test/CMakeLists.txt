@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 # One executable: CGAL headers make every translation unit slow to compile.
 add_executable(daqm_tests test_jacobian_metric.cpp test_combiners.cpp test_pose_input.cpp test_end_to_end.cpp
-  test_cross_field.cpp test_quad_mesh.cpp)
+  test_cross_field.cpp test_quad_mesh.cpp test_evaluation.cpp)
 target_link_libraries(daqm_tests PRIVATE Deformation_aware_quad_meshing GTest::gtest_main)
 # The shared pose sets live beside the checkout; tests skip cleanly without them.
 target_compile_definitions(daqm_tests PRIVATE DAQM_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
@@ -36,4 +36,24 @@ if(TARGET daqm)
   add_test(NAME cli.fields COMMAND daqm fields ${arm} --faces 800 --guidance none --out ${CMAKE_CURRENT_BINARY_DIR}/arm_xfields.ply
            --report ${CMAKE_CURRENT_BINARY_DIR}/arm_xfields.json)
   set_tests_properties(cli.fields PROPERTIES FIXTURES_REQUIRED arm PASS_REGULAR_EXPRESSION "index sum 8/4")
+endif()
+if(TARGET daqm)
+  set(eval ${CMAKE_CURRENT_BINARY_DIR}/arm_eval)
+  add_test(NAME cli.evaluate COMMAND daqm evaluate --quad ${CMAKE_CURRENT_BINARY_DIR}/arm_quads.obj ${arm}
+           --report ${eval}.json --csv ${eval}.csv --colors ${eval}_colors)
+  set_tests_properties(cli.evaluate PROPERTIES FIXTURES_REQUIRED arm_quads FIXTURES_SETUP arm_eval
+                       PASS_REGULAR_EXPRESSION "worst +[0-9.]+e-0[2-9]")
+  add_test(NAME cli.evaluate_report_keys COMMAND ${CMAKE_COMMAND} -E cat ${eval}.json)
+  set_tests_properties(cli.evaluate_report_keys PROPERTIES FIXTURES_REQUIRED arm_eval PASS_REGULAR_EXPRESSION
+                       "\"poses\".*\"corner_angle_deviation_mean_deg\".*\"file\".*\"hausdorff_relative\".*\"index\".*\"scaled_jacobian_min\".*\"quad\".*\"irregular_vertices\".*\"worst\".*\"hausdorff_relative\"")
+  add_test(NAME cli.evaluate_csv_has_every_pose COMMAND ${CMAKE_COMMAND} -E cat ${eval}.csv)
+  set_tests_properties(cli.evaluate_csv_has_every_pose PROPERTIES FIXTURES_REQUIRED arm_eval PASS_REGULAR_EXPRESSION "\n3,[^\n]*0003.obj,")
+  add_test(NAME cli.evaluate_colors COMMAND ${CMAKE_COMMAND} -E cat ${eval}_colors/0003.ply)
+  set_tests_properties(cli.evaluate_colors PROPERTIES FIXTURES_REQUIRED arm_eval PASS_REGULAR_EXPRESSION "property double distance")
+  # A mesh of another pose does not lie on pose 0: refused with the vertex named.
+  add_test(NAME cli.evaluate_off_reference COMMAND daqm evaluate --quad ${CMAKE_CURRENT_BINARY_DIR}/arm_quad_poses/0003.obj ${arm})
+  set_tests_properties(cli.evaluate_off_reference PROPERTIES FIXTURES_REQUIRED arm_quads
+                       PASS_REGULAR_EXPRESSION "error: the quad mesh does not lie on reference pose 0: its vertex [0-9]+ is")
+  add_test(NAME cli.remesh_evaluate COMMAND daqm remesh ${arm} --faces 400 --evaluate --report ${CMAKE_CURRENT_BINARY_DIR}/arm_remesh_eval.json)
+  set_tests_properties(cli.remesh_evaluate PROPERTIES FIXTURES_REQUIRED arm PASS_REGULAR_EXPRESSION "worst ")
 endif()

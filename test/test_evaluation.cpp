@@ -155,3 +155,47 @@ TEST(Evaluation, VertexDistancesMatchTheHausdorffDistance) {
   EXPECT_GT(farthest, 0.5 * e.poses[0].distance.b_to_a);
   EXPECT_EQ(e.counts.quads, e.counts.faces);
 }
+
+TEST(Evaluation, QuadMeshesOfOpenSurfacesStayOnTheirBoundary) {
+  // Regression: CGAL 5.5's Linear_mask_3 left boundary vertices of the
+  // midpoint subdivision uninitialised, and faces then crossed the tube.
+  const Mesh tube = make_cylinder(0.5, 4., 32, 40);
+  const Poses poses(tube);
+  Mesh quad;
+  const auto q = DAQM::quadrangulate_poses(poses.reference_mesh(), poses, quad, DAQM::parameters::number_of_output_faces(1500));
+  const DAQM::Quad_mesh_evaluation e = DAQM::evaluate_quad_mesh(poses.reference_mesh(), poses, quad, q.embedding);
+  EXPECT_LT(e.worst.hausdorff_relative, 0.01);
+  EXPECT_GT(e.counts.boundary_edges, 0u);
+  for (Vertex v : quad.vertices()) {
+    EXPECT_GE(quad.point(v).z(), -1e-9) << "vertex " << v;
+    EXPECT_LE(quad.point(v).z(), 4. + 1e-9) << "vertex " << v;
+  }
+}
+
+namespace {
+
+/// Worst-pose Hausdorff distance of a mesh made with `combine` and the shape metric.
+DAQM::Quad_mesh_evaluation shape_metric_mesh(const Poses& poses, const char* combine, double faces) {
+  Mesh quad;
+  const auto q = DAQM::quadrangulate_poses(
+      poses.reference_mesh(), poses, quad,
+      DAQM::parameters::pose_metric(DAQM::Any_pose_metric("shape"),
+      DAQM::parameters::extremal_combiner(DAQM::Any_combiner(combine),
+      DAQM::parameters::number_of_output_faces(faces, DAQM::parameters::face_count_tolerance(0.01)))));
+  return DAQM::evaluate_quad_mesh(poses.reference_mesh(), poses, quad, q.embedding);
+}
+
+} // namespace
+
+TEST(Evaluation, ExtremalMetricApproximatesTheWorstPoseOfTheCylinderBetter) {
+  // Paper section 7: at equal face count (within 3 %), the mesh made for all
+  // poses is no farther from its worst pose than the mesh made for pose 0.
+  const std::string dir = shared_data_dir();
+  if (dir.empty() || !std::filesystem::is_directory(dir + "/cylinder")) GTEST_SKIP() << "shared data absent";
+  const Poses poses = DAQM::read_pose_set({dir + "/cylinder"});
+  const DAQM::Quad_mesh_evaluation reference = shape_metric_mesh(poses, "reference", 3000.);
+  const DAQM::Quad_mesh_evaluation extremal = shape_metric_mesh(poses, "max", 3000.);
+  EXPECT_NEAR(double(extremal.counts.faces) / double(reference.counts.faces), 1., 0.03);
+  EXPECT_LE(extremal.worst.hausdorff_relative, reference.worst.hausdorff_relative)
+      << "max " << extremal.worst.hausdorff_relative << ", reference " << reference.worst.hausdorff_relative;
+}

@@ -1,10 +1,10 @@
 // daqm remesh: poses in, one quad mesh with static connectivity out, in every pose.
 #include "commands.h"
+#include "evaluation_report.h"
 
 #include <CGAL/Deformation_aware_quad_meshing/quadrangulate_poses.h>
 #include <CGAL/Deformation_aware_quad_meshing/runtime_selection.h>
 
-#include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <nlohmann/json.hpp>
@@ -21,30 +21,11 @@ namespace {
 
 struct Remesh_options : Pipeline_options {
   std::string out, poses_out, report;
-  bool quad_dominant = false;
+  bool quad_dominant = false, evaluate = false;
 };
 
 using Mesh = DAQM::Pose_set<>::Mesh;
 using Clock = std::chrono::steady_clock;
-
-/// Counts a user checks first: irregular vertices are interior vertices of
-/// valence != 4 and boundary vertices of valence other than 3 (2 at corners).
-nlohmann::json mesh_counts(const Mesh& m) {
-  std::size_t quads = 0, boundary_edges = 0, irregular = 0;
-  for (auto f : m.faces()) quads += CGAL::degree(f, m) == 4;
-  for (auto e : m.edges()) boundary_edges += m.is_border(e);
-  for (auto v : m.vertices()) {
-    const std::size_t d = CGAL::degree(v, m);
-    irregular += m.is_border(v) ? (d != 3 && d != 2) : d != 4;
-  }
-  std::vector<Mesh::Halfedge_index> pinched;
-  CGAL::Polygon_mesh_processing::non_manifold_vertices(m, std::back_inserter(pinched));
-  // Surface_mesh cannot hold a non-manifold edge; pinched vertices are what remains to check.
-  return {{"faces", m.number_of_faces()}, {"quads", quads}, {"vertices", m.number_of_vertices()},
-          {"irregular_vertices", irregular}, {"boundary_edges", boundary_edges},
-          {"non_manifold_edges", 0}, {"non_manifold_vertices", pinched.size()},
-          {"euler_characteristic", long(m.number_of_vertices()) - long(m.number_of_edges()) + long(m.number_of_faces())}};
-}
 
 void write_mesh(const std::string& file, const Mesh& m) {
   if (!CGAL::IO::write_polygon_mesh(file, m, CGAL::parameters::stream_precision(17)))
@@ -84,7 +65,15 @@ void run_remesh(const Remesh_options& o) {
     }
   }
   const double total_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  const nlohmann::json counts = mesh_counts(quad);
+  const nlohmann::json counts = counts_json(DAQM::count_mesh_elements(quad));
+  DAQM::Quad_mesh_evaluation evaluation;
+  if (o.evaluate) {
+    Progress_line evaluation_progress(!o.quiet);
+    evaluation = DAQM::evaluate_quad_mesh(ref, poses, quad, result.embedding,
+                                          DAQM::parameters::number_of_threads(o.threads,
+                                          DAQM::parameters::progress_callback(DAQM::Progress_callback(std::ref(evaluation_progress)))));
+  }
+  const double evaluation_s = std::chrono::duration<double>(Clock::now() - t0).count() - total_s;
   if (!o.report.empty()) {
     nlohmann::json j;
     j["input"] = {{"poses", poses.number_of_poses()}, {"vertices", ref.number_of_vertices()}, {"faces", ref.number_of_faces()}};
@@ -99,6 +88,12 @@ void run_remesh(const Remesh_options& o) {
                        {"other_faces", r.extraction.other_faces}, {"refused_collapses", r.extraction.refused_collapses}};
     j["timings_s"] = {{"load", load_s}, {"metric", r.seconds_metric}, {"fields", r.seconds_fields},
                       {"extraction", r.seconds_extraction}, {"total", total_s}};
+    if (o.evaluate) {
+      std::vector<std::string> files;
+      for (std::size_t i = 0; i < poses.number_of_poses(); ++i) files.push_back(poses.pose_name(i));
+      add_evaluation(j, evaluation, files);
+      j["timings_s"]["evaluation"] = evaluation_s;
+    }
     std::ofstream out(o.report);
     if (!out) throw DAQM::Input_error("cannot write report " + o.report);
     out << j.dump(2) << '\n';
@@ -112,6 +107,7 @@ void run_remesh(const Remesh_options& o) {
             << "  (input euler " << long(ref.number_of_vertices()) - long(ref.number_of_edges()) + long(ref.number_of_faces()) << ")\n"
             << std::setw(30) << "time metric / fields / extract" << r.seconds_metric << " / " << r.seconds_fields << " / "
             << r.seconds_extraction << " s (total " << total_s << " s)\n";
+  if (o.evaluate) print_evaluation(std::cout, evaluation);
   if (!o.out.empty()) std::cout << std::setw(30) << "quad mesh written to" << o.out << '\n';
   if (!o.poses_out.empty()) std::cout << std::setw(30) << "every pose written to" << o.poses_out << '\n';
 }
@@ -126,6 +122,7 @@ void add_remesh_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "Quad mesh on pose 0 (OBJ, PLY, OFF)");
   cmd->add_option("--poses-out", o->poses_out, "Folder for the quad mesh in every pose (0000.obj, ...)");
   cmd->add_option("--report", o->report, "JSON report");
+  cmd->add_flag("--evaluate", o->evaluate, "Evaluate the quad mesh in every pose (as daqm evaluate) and add it to the report");
   cmd->callback([o] { run_remesh(*o); });
 }
 

@@ -15,6 +15,7 @@ void add_example_poses_command(CLI::App& app);
 void add_metric_command(CLI::App& app);
 void add_remesh_command(CLI::App& app);
 void add_fields_command(CLI::App& app);
+void add_evaluate_command(CLI::App& app);
 
 /// Options shared by the commands that run the metric stage and the fields.
 struct Pipeline_options {

@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
   daqm_tool::add_metric_command(app);
   daqm_tool::add_remesh_command(app);
   daqm_tool::add_fields_command(app);
+  daqm_tool::add_evaluate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -8,6 +8,7 @@
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Surface_mesh/IO/PLY.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -47,6 +48,36 @@ void write_field_ply(const std::string& file, CGAL::Surface_mesh<Point> mesh, Fa
     const Guidance_direction d = get(guidance, f);
     for (int k = 0; k < 3; ++k) maps[6 + k][f] = d.direction[k];
     maps[9][f] = d.weight;
+  }
+  std::ofstream out(file, std::ios::binary);
+  if (!out) throw Input_error("cannot write " + file);
+  CGAL::IO::set_binary_mode(out);
+  if (!CGAL::IO::write_PLY(out, mesh) || !out) throw Input_error("failed writing " + file);
+}
+
+/// \ingroup PkgDAQMRef
+/// Writes `mesh` in the pose `pose_point_map` as binary PLY with one scalar per
+/// vertex (property `name`, indexed by vertex index) and a colour for viewers
+/// without colour maps: a diverging green-white-red ramp over [-range, range]
+/// when `signed_values`, else white-to-red over [0, range].
+template <typename Point, typename PosePointMap>
+void write_vertex_scalar_ply(const std::string& file, CGAL::Surface_mesh<Point> mesh, PosePointMap pose_point_map,
+                             const std::vector<double>& values, const std::string& name, double range,
+                             bool signed_values) {
+  using V = typename CGAL::Surface_mesh<Point>::Vertex_index;
+  if (values.size() != mesh.number_of_vertices())
+    throw std::invalid_argument("write_vertex_scalar_ply: " + std::to_string(values.size()) + " values for " +
+                                std::to_string(mesh.number_of_vertices()) + " vertices");
+  auto scalar = mesh.template add_property_map<V, double>("v:" + name, 0.).first;
+  auto colour = mesh.template add_property_map<V, CGAL::IO::Color>("v:color").first;
+  const double r = range > 0. ? range : 1.;
+  for (V v : mesh.vertices()) {
+    mesh.point(v) = get(pose_point_map, v);
+    const double x = values[std::size_t(v)];
+    scalar[v] = x;
+    const double t = std::clamp(std::abs(x) / r, 0., 1.);
+    const auto fade = static_cast<unsigned char>(255. * (1. - t));
+    colour[v] = !signed_values || x >= 0. ? CGAL::IO::Color(255, fade, fade) : CGAL::IO::Color(fade, 255, fade);
   }
   std::ofstream out(file, std::ios::binary);
   if (!out) throw Input_error("cannot write " + file);

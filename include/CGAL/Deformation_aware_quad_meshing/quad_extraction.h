@@ -50,6 +50,41 @@ Work_mesh make_work_mesh(const std::vector<Eigen::Vector3d>& points,
   return m;
 }
 
+/// Cuts every face of more than four sides along its shortest diagonal until
+/// none is left. Such faces are strips along a seam of the position field
+/// where clusters did not close into cells; they can run the length of a
+/// tube, and midpoint subdivision would join their centroid, far from the
+/// surface, to every side. Diagonals between vertices already joined by an
+/// edge, or between two visits of one vertex, are never taken.
+inline void split_large_faces(Work_mesh& work) {
+  std::vector<Work_mesh::Face_index> pending;
+  for (Work_mesh::Face_index f : work.faces())
+    if (CGAL::degree(f, work) > 4) pending.push_back(f);
+  std::vector<Work_mesh::Halfedge_index> ring;
+  while (!pending.empty()) {
+    const Work_mesh::Face_index f = pending.back();
+    pending.pop_back();
+    ring.clear();
+    for (auto h : CGAL::halfedges_around_face(work.halfedge(f), work)) ring.push_back(h);
+    const std::size_t n = ring.size();
+    if (n <= 4) continue;
+    double best = std::numeric_limits<double>::infinity();
+    std::size_t bi = 0, bj = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 2; j < n; ++j) {
+        if (i == 0 && j == n - 1) continue;  // neighbours around the face
+        const auto a = work.target(ring[i]), b = work.target(ring[j]);
+        if (a == b || CGAL::halfedge(a, b, work).second) continue;
+        const double l = CGAL::squared_distance(work.point(a), work.point(b));
+        if (l < best) { best = l; bi = i; bj = j; }
+      }
+    if (!std::isfinite(best)) continue;  // no diagonal can be drawn: keep the face
+    const auto h = CGAL::Euler::split_face(ring[bi], ring[bj], work);
+    for (auto g : {h, work.opposite(h)})
+      if (CGAL::degree(work.face(g), work) > 4) pending.push_back(work.face(g));
+  }
+}
+
 /// The extraction of section 6 as topology-preserving clustering: every
 /// reference edge whose endpoints round to the same lattice point (offset 0)
 /// is collapsed, in a fixed order, unless the collapse fails the link
@@ -146,6 +181,13 @@ Work_mesh extract_quad_dominant(const Domain& d, const std::vector<Lattice_frame
         boundary_edges[b].push_back({a, b});
         on_boundary[a] = on_boundary[b] = 1;
       }
+  std::vector<double> angle_deficit(nv, 2. * 3.14159265358979323846);
+  for (const auto& t : d.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d a = d.reference_points[t[(k + 1) % 3]] - d.reference_points[t[k]];
+      const Eigen::Vector3d b = d.reference_points[t[(k + 2) % 3]] - d.reference_points[t[k]];
+      angle_deficit[t[k]] -= std::atan2(a.cross(b).norm(), a.dot(b));
+    }
   const Work_kernel::Construct_projected_point_3 project;
   for (Work_mesh::Vertex_index v : work.vertices()) {
     const std::uint32_t s = std::uint32_t(v);
@@ -171,6 +213,17 @@ Work_mesh extract_quad_dominant(const Domain& d, const std::vector<Lattice_frame
         }
       }
     }
+    if (corner) { work.point(v) = placed; continue; }
+    // A cone point of the surface (a box corner: angle deficit over 30 deg)
+    // stays a vertex too; otherwise the cluster around it cuts it off.
+    double deepest = 0.5;
+    if (!boundary)
+      for (std::uint32_t m : members[s])
+        if (angle_deficit[m] > deepest) {
+          deepest = angle_deficit[m];
+          placed = to_point(d.reference_points[m]);
+          corner = true;
+        }
     if (corner) { work.point(v) = placed; continue; }
     for (std::uint32_t m : members[s]) {
       if (boundary) {
@@ -209,6 +262,7 @@ Work_mesh extract_quad_dominant(const Domain& d, const std::vector<Lattice_frame
   for (const auto& [score, h] : diagonals)
     if (CGAL::degree(work.face(h), work) == 3 && CGAL::degree(work.face(work.opposite(h)), work) == 3)
       CGAL::Euler::join_face(h, work);
+  split_large_faces(work);
   work.collect_garbage();
   report.vertices = work.number_of_vertices();
   for (Work_mesh::Face_index f : work.faces()) {

@@ -61,6 +61,21 @@ int refinement_levels(const Domain& d, const std::vector<Eigen::Matrix3d>& metri
   return levels;
 }
 
+/// CGAL's linear mask for `PQQ()`, with boundary vertices kept. In CGAL 5.5
+/// `PQQ` asks `border_node()` for the new position of each boundary vertex,
+/// and `Linear_mask_3` leaves it unset: boundary vertices came out with
+/// uninitialised coordinates (seen as denormals and faces across a tube).
+template <typename Mesh>
+struct Midpoint_mask : CGAL::Linear_mask_3<Mesh> {
+  using Base = CGAL::Linear_mask_3<Mesh>;
+  using Base::Base;
+  template <typename Halfedge, typename Point>
+  void border_node(Halfedge h, Point& edge_point, Point& vertex_point) {
+    this->edge_node(h, edge_point);
+    vertex_point = get(this->vpmap, CGAL::target(h, *(this->pmesh)));
+  }
+};
+
 inline std::size_t final_face_count(const Work_mesh& m, bool quad_dominant) {
   if (quad_dominant) return m.number_of_faces();
   std::size_t n = 0;
@@ -153,7 +168,7 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   // Face count against h is a noisy power law (about h^-2): power-law steps
   // until the target is bracketed, then bisection in log h.
   double h_fine = 0., h_coarse = 0.;  // tried scales giving too many / too few faces
-  for (int attempt = 0; attempt < 10; ++attempt) {
+  for (int attempt = 0; attempt < 16; ++attempt) {
     t0 = Clock::now();
     std::vector<Eigen::Vector3d> q;
     Position_field_report position = internal::solve_position_field(problem, cross, h, field_options.iterations,
@@ -184,7 +199,7 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   // One AABB tree on pose 0 serves the projection of new points and the embedding.
   const Reference_locator<TriangleMesh, std::decay_t<decltype(vpm)>> locator(reference_mesh, vpm);
   if (!quad_dominant) {
-    CGAL::Subdivision_method_3::PQQ(best, CGAL::Linear_mask_3<internal::Work_mesh>(&best, get(CGAL::vertex_point, best)),
+    CGAL::Subdivision_method_3::PQQ(best, internal::Midpoint_mask<internal::Work_mesh>(&best, get(CGAL::vertex_point, best)),
                                     CGAL::parameters::number_of_iterations(1));
     // New points are midpoints of chords: bring them back onto pose 0.
     using Point = typename decltype(locator)::Point_3;

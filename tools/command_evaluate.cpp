@@ -1,0 +1,103 @@
+// daqm evaluate: how well a quad mesh on pose 0 (made by daqm or any other tool) does in every pose.
+#include "commands.h"
+#include "evaluation_report.h"
+
+#include <CGAL/Deformation_aware_quad_meshing/field_io.h>
+
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <filesystem>
+#include <iostream>
+
+namespace DAQM = CGAL::Deformation_aware_quad_meshing;
+
+namespace daqm_tool {
+namespace {
+
+struct Evaluate_options {
+  std::string quad, report, csv, colors;
+  std::vector<std::string> poses;
+  double max_distance = 0.01, error_bound = 1e-4;
+  int threads = 0;
+  bool quiet = false;
+};
+
+using Mesh = DAQM::Pose_set<>::Mesh;
+
+Mesh read_quad_mesh(const std::string& file) {
+  if (!std::filesystem::is_regular_file(file)) throw DAQM::Input_error("quad mesh " + file + ": file not found");
+  Mesh m;
+  // read_polygon_mesh repairs and orients a soup that is not a valid mesh as read.
+  if (!CGAL::IO::read_polygon_mesh(file, m) || m.is_empty())
+    throw DAQM::Input_error("quad mesh " + file + ": not a readable polygon mesh (OBJ, OFF, PLY, STL, ...)");
+  for (auto v : m.vertices())
+    if (!std::isfinite(m.point(v).x()) || !std::isfinite(m.point(v).y()) || !std::isfinite(m.point(v).z()))
+      throw DAQM::Input_error("quad mesh " + file + ": vertex " + std::to_string(std::size_t(v)) + " has a non-finite coordinate");
+  return m;
+}
+
+void run_evaluate(const Evaluate_options& o) {
+  const DAQM::Pose_set<> poses = DAQM::read_pose_set(o.poses);
+  const Mesh quad = read_quad_mesh(o.quad);
+  Progress_line progress(!o.quiet);
+  const DAQM::Quad_mesh_evaluation e = DAQM::evaluate_quad_mesh(
+      poses.reference_mesh(), poses, quad,
+      DAQM::parameters::maximum_embedding_distance(o.max_distance,
+      DAQM::parameters::hausdorff_error_bound(o.error_bound,
+      DAQM::parameters::store_vertex_distances(!o.colors.empty(),
+      DAQM::parameters::number_of_threads(o.threads,
+      DAQM::parameters::progress_callback(DAQM::Progress_callback(std::ref(progress))))))));
+  progress.finish();
+  std::vector<std::string> files;
+  for (std::size_t i = 0; i < poses.number_of_poses(); ++i) files.push_back(poses.pose_name(i));
+
+  if (!o.report.empty()) {
+    nlohmann::json j;
+    j["quad"] = counts_json(e.counts);
+    j["quad"]["file"] = o.quad;
+    add_evaluation(j, e, files);
+    std::ofstream out(o.report);
+    if (!out) throw DAQM::Input_error("cannot write report " + o.report);
+    out << j.dump(2) << '\n';
+  }
+  if (!o.csv.empty()) write_evaluation_csv(o.csv, e, files);
+  if (!o.colors.empty()) {
+    std::filesystem::create_directories(o.colors);
+    double range = 0.;  // one scale for every pose, so colours compare across them
+    for (const auto& p : e.poses)
+      for (double d : p.input_vertex_distance) range = std::max(range, d);
+    for (const auto& p : e.poses) {
+      char name[32];
+      std::snprintf(name, sizeof name, "%04zu.ply", p.index);
+      DAQM::write_vertex_scalar_ply((std::filesystem::path(o.colors) / name).string(), poses.reference_mesh(),
+                                    poses.pose_point_map(p.index), p.input_vertex_distance, "distance", range, false);
+    }
+  }
+  std::cout << "quad mesh " << o.quad << ": " << e.counts.faces << " faces (" << e.counts.quads << " quads), "
+            << e.counts.vertices << " vertices, " << e.counts.irregular_vertices << " irregular, "
+            << e.counts.boundary_edges << " boundary edges; off pose 0 by at most " << e.embedding_distance << '\n';
+  print_evaluation(std::cout, e);
+  if (!o.report.empty()) std::cout << "report written to " << o.report << '\n';
+  if (!o.colors.empty()) std::cout << "input poses coloured by distance to the quad mesh written to " << o.colors << '\n';
+}
+
+} // namespace
+
+void add_evaluate_command(CLI::App& app) {
+  auto o = std::make_shared<Evaluate_options>();
+  auto* cmd = app.add_subcommand("evaluate", "Distances and quad shape of a quad mesh on pose 0, deformed into every pose");
+  cmd->add_option("--quad", o->quad, "Quad (or any polygon) mesh lying on pose 0; vertices are located by closest point")->required();
+  cmd->add_option("poses", o->poses, "Pose files (pose 0 first), a folder of them, or a .txt list")->required();
+  cmd->add_option("--report", o->report, "JSON report");
+  cmd->add_option("--csv", o->csv, "CSV, one row per pose");
+  cmd->add_option("--colors", o->colors, "Folder for every input pose as PLY with its per-vertex distance to the quad mesh");
+  cmd->add_option("--max-distance", o->max_distance, "Largest accepted distance of a quad vertex from pose 0, relative to its bounding-box diagonal")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
+  cmd->add_option("--error-bound", o->error_bound, "Error bound of the Hausdorff distances, relative to the bounding-box diagonal")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores; the result does not depend on it)")->capture_default_str()->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--quiet", o->quiet, "No progress line");
+  cmd->callback([o] { run_evaluate(*o); });
+}
+
+} // namespace daqm_tool

@@ -1,0 +1,97 @@
+// JSON and CSV forms of an evaluation, shared by `daqm evaluate` and `daqm remesh --evaluate`.
+#ifndef DAQM_TOOLS_EVALUATION_REPORT_H
+#define DAQM_TOOLS_EVALUATION_REPORT_H
+
+#include <CGAL/Deformation_aware_quad_meshing/evaluation.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace daqm_tool {
+
+inline nlohmann::json counts_json(const CGAL::Deformation_aware_quad_meshing::Mesh_element_counts& c) {
+  return {{"faces", c.faces}, {"quads", c.quads}, {"triangles", c.triangles}, {"other_faces", c.other_faces},
+          {"vertices", c.vertices}, {"irregular_vertices", c.irregular_vertices}, {"boundary_edges", c.boundary_edges},
+          {"non_manifold_edges", c.non_manifold_edges}, {"non_manifold_vertices", c.non_manifold_vertices},
+          {"euler_characteristic", c.euler_characteristic}};
+}
+
+/// Column names of one pose row, in the order of `pose_values()`.
+inline const std::vector<std::string>& pose_measure_names() {
+  static const std::vector<std::string> n = {
+      "hausdorff", "hausdorff_relative", "hausdorff_quad_to_pose", "hausdorff_pose_to_quad", "mean_distance",
+      "mean_distance_relative", "corner_angle_deviation_mean_deg", "corner_angle_deviation_p95_deg", "min_angle_deg",
+      "max_angle_deg", "scaled_jacobian_min", "scaled_jacobian_p5"};
+  return n;
+}
+
+inline std::vector<double> pose_values(const CGAL::Deformation_aware_quad_meshing::Pose_evaluation& p) {
+  return {p.distance.hausdorff, p.hausdorff_relative, p.distance.a_to_b, p.distance.b_to_a, p.distance.mean,
+          p.mean_distance_relative, p.shape.corner_angle_deviation_mean_deg, p.shape.corner_angle_deviation_p95_deg,
+          p.shape.min_angle_deg, p.shape.max_angle_deg, p.shape.scaled_jacobian_min, p.shape.scaled_jacobian_p5};
+}
+
+inline nlohmann::json measures_json(const CGAL::Deformation_aware_quad_meshing::Pose_evaluation& p) {
+  nlohmann::json j;
+  const auto values = pose_values(p);
+  for (std::size_t k = 0; k < values.size(); ++k) j[pose_measure_names()[k]] = values[k];
+  return j;
+}
+
+/// Adds "poses", "worst" and the measuring conventions to `report`.
+inline void add_evaluation(nlohmann::json& report, const CGAL::Deformation_aware_quad_meshing::Quad_mesh_evaluation& e,
+                           const std::vector<std::string>& files) {
+  nlohmann::json poses = nlohmann::json::array();
+  for (const auto& p : e.poses) {
+    nlohmann::json j = measures_json(p);
+    j["index"] = p.index;
+    j["file"] = p.index < files.size() ? files[p.index] : std::string();
+    poses.push_back(j);
+  }
+  report["poses"] = poses;
+  report["worst"] = measures_json(e.worst);
+  report["worst"]["hausdorff_pose"] = e.worst_hausdorff_pose;
+  report["evaluation"] = {{"bounding_box_diagonal", e.bounding_box_diagonal},
+                          {"embedding_distance", e.embedding_distance},
+                          {"hausdorff_error_bound", e.worst.distance.error_bound},
+                          {"triangulation", "quads split along the shorter diagonal in each pose"}};
+}
+
+inline void write_evaluation_csv(const std::string& file, const CGAL::Deformation_aware_quad_meshing::Quad_mesh_evaluation& e,
+                                 const std::vector<std::string>& files) {
+  std::ofstream out(file);
+  if (!out) throw CGAL::Deformation_aware_quad_meshing::Input_error("cannot write " + file);
+  out << "index,file";
+  for (const auto& n : pose_measure_names()) out << ',' << n;
+  out << '\n';
+  out.precision(10);
+  for (const auto& p : e.poses) {
+    out << p.index << ',' << (p.index < files.size() ? files[p.index] : std::string());
+    for (double v : pose_values(p)) out << ',' << v;
+    out << '\n';
+  }
+}
+
+/// The per-pose table a user reads first.
+inline void print_evaluation(std::ostream& out, const CGAL::Deformation_aware_quad_meshing::Quad_mesh_evaluation& e) {
+  char line[160];
+  out << "pose  hausdorff/diag  mean/diag   angle dev mean / p95 (deg)  min angle  scaled jacobian min / p5\n";
+  auto row = [&](const std::string& label, const CGAL::Deformation_aware_quad_meshing::Pose_evaluation& p) {
+    std::snprintf(line, sizeof line, "%-5s %14.3e  %9.3e   %8.2f / %-8.2f            %7.2f    %7.3f / %.3f\n", label.c_str(),
+                  p.hausdorff_relative, p.mean_distance_relative, p.shape.corner_angle_deviation_mean_deg,
+                  p.shape.corner_angle_deviation_p95_deg, p.shape.min_angle_deg, p.shape.scaled_jacobian_min,
+                  p.shape.scaled_jacobian_p5);
+    out << line;
+  };
+  for (const auto& p : e.poses) row(std::to_string(p.index), p);
+  row("worst", e.worst);
+}
+
+} // namespace daqm_tool
+
+#endif
