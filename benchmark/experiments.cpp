@@ -96,10 +96,13 @@ void write_difference_maps(const fs::path& dir, const std::string& set, const DA
   std::vector<std::size_t> shown = {0, a.evaluation.worst_hausdorff_pose, n - 1};
   std::sort(shown.begin(), shown.end());
   shown.erase(std::unique(shown.begin(), shown.end()), shown.end());
-  double range = 0.;
+  // Colours saturate at the 95th percentile of |difference|: a few extreme
+  // vertices would otherwise wash every other region out to white.
+  std::vector<double> magnitude;
   for (std::size_t i : shown)
     for (std::size_t v = 0; v < poses.reference_mesh().number_of_vertices(); ++v)
-      range = std::max(range, std::abs(a.evaluation.poses[i].input_vertex_distance[v] - b.evaluation.poses[i].input_vertex_distance[v]));
+      magnitude.push_back(std::abs(a.evaluation.poses[i].input_vertex_distance[v] - b.evaluation.poses[i].input_vertex_distance[v]));
+  const double range = DAQM::internal::percentile(magnitude, 0.95);
   for (std::size_t i : shown) {
     std::vector<double> diff(poses.reference_mesh().number_of_vertices());
     for (std::size_t v = 0; v < diff.size(); ++v)

@@ -17,14 +17,16 @@ else
   echo "python3-matplotlib missing: plots skipped" >&2
 fi
 if command -v f3d >/dev/null && command -v xvfb-run >/dev/null; then
+  # Quadrupeds from the side, the others from the front.
+  view() { case "$(basename "$1")" in horse*|cat*|lion*) echo 90 ;; *) echo 0 ;; esac; }
   for ply in "$out"/*-diff-*.ply; do
     # Vertex colours as written (red: the pose-0 mesh is farther from the input, green: nearer).
-    xvfb-run -a f3d "$ply" --scalars --comp=-2 --resolution 900,700 --output "${ply%.ply}.png" >/dev/null 2>&1 ||
-      echo "f3d failed on $ply" >&2
+    xvfb-run -a f3d "$ply" --scalars --comp=-2 --camera-azimuth-angle="$(view "$ply")" --resolution 600,460 \
+      --output "${ply%.ply}.png" >/dev/null 2>&1 || echo "f3d failed on $ply" >&2
   done
   for obj in "$out"/*-last.obj; do
-    xvfb-run -a f3d "$obj" --edges --resolution 900,700 --output "${obj%.obj}.png" >/dev/null 2>&1 ||
-      echo "f3d failed on $obj" >&2
+    xvfb-run -a f3d "$obj" --edges --camera-azimuth-angle="$(view "$obj")" --resolution 600,460 \
+      --output "${obj%.obj}.png" >/dev/null 2>&1 || echo "f3d failed on $obj" >&2
   done
 else
   echo "f3d or xvfb-run missing: renders skipped" >&2

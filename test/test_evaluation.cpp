@@ -199,3 +199,30 @@ TEST(Evaluation, ExtremalMetricApproximatesTheWorstPoseOfTheCylinderBetter) {
   EXPECT_LE(extremal.worst.hausdorff_relative, reference.worst.hausdorff_relative)
       << "max " << extremal.worst.hausdorff_relative << ", reference " << reference.worst.hausdorff_relative;
 }
+
+TEST(Evaluation, StreamedPosesGiveTheSameEvaluationAsPosesInMemory) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "daqm_test_evaluation_stream";
+  std::filesystem::remove_all(dir);
+  const Poses arm = DAQM::make_arm_poses(5);
+  DAQM::write_pose_set(arm, dir.string());
+  const Poses loaded = DAQM::read_pose_set({dir.string()});
+  const DAQM::Pose_file_sequence<> sequence({dir.string()});
+  Mesh quad;
+  const auto q = DAQM::quadrangulate_poses(loaded.reference_mesh(), loaded, quad, DAQM::parameters::number_of_output_faces(600));
+  const DAQM::Quad_mesh_evaluation a = DAQM::evaluate_quad_mesh(loaded.reference_mesh(), loaded, quad, q.embedding,
+                                                                DAQM::parameters::number_of_threads(1));
+  const DAQM::Quad_mesh_evaluation b = DAQM::evaluate_quad_mesh(sequence.reference_mesh(), sequence, quad, q.embedding,
+                                                                DAQM::parameters::number_of_threads(2));
+  ASSERT_EQ(a.poses.size(), 5u);
+  ASSERT_EQ(b.poses.size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    EXPECT_EQ(a.poses[i].distance.hausdorff, b.poses[i].distance.hausdorff) << "pose " << i;
+    EXPECT_EQ(a.poses[i].distance.mean, b.poses[i].distance.mean) << "pose " << i;
+    EXPECT_EQ(a.poses[i].shape.corner_angle_deviation_mean_deg, b.poses[i].shape.corner_angle_deviation_mean_deg);
+  }
+  // Each pose was really read (the bend changes the measures).
+  EXPECT_NE(a.poses[4].distance.mean, a.poses[0].distance.mean);
+  EXPECT_NE(a.poses[4].shape.corner_angle_deviation_mean_deg, a.poses[0].shape.corner_angle_deviation_mean_deg);
+  EXPECT_EQ(a.worst.distance.hausdorff, a.poses[a.worst_hausdorff_pose].distance.hausdorff);
+  std::filesystem::remove_all(dir);
+}
