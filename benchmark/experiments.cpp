@@ -37,7 +37,7 @@ struct Method_result {
 struct Options {
   std::vector<std::string> sets = {"cube", "cylinder", "cheburashka", "cat-poses", "lion-poses", "horse-gallop", "samba"};
   std::string data, out = "experiments";
-  double faces = 3000.;
+  double faces = 3000., crease = 0.;
   int threads = 0;
 };
 
@@ -138,7 +138,8 @@ void run_set(const Options& o, const std::string& set, std::ofstream& summary) {
           DAQM::parameters::extremal_combiner(DAQM::Any_combiner(combine),
           DAQM::parameters::number_of_output_faces(o.faces,
           DAQM::parameters::face_count_tolerance(0.01,
-          DAQM::parameters::number_of_threads(o.threads))))));
+          DAQM::parameters::crease_angle(o.crease,
+          DAQM::parameters::number_of_threads(o.threads)))))));
       r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
       r.evaluation = DAQM::evaluate_quad_mesh(ref, poses, quad, q.embedding,
                                               DAQM::parameters::store_vertex_distances(true, DAQM::parameters::number_of_threads(o.threads)));
@@ -196,6 +197,7 @@ int main(int argc, char** argv) {
   app.add_option("--data", o.data, "Data directory")->capture_default_str();
   app.add_option("--out", o.out, "Output folder")->capture_default_str();
   app.add_option("--faces", o.faces, "Faces of every quad mesh")->capture_default_str();
+  app.add_option("--crease", o.crease, "Crease angle in degrees (0 = none, as in the paper)")->capture_default_str();
   app.add_option("--threads", o.threads, "Worker threads (0 = all cores)")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   if (!fs::is_directory(o.data)) {

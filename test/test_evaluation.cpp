@@ -226,3 +226,24 @@ TEST(Evaluation, StreamedPosesGiveTheSameEvaluationAsPosesInMemory) {
   EXPECT_EQ(a.worst.distance.hausdorff, a.poses[a.worst_hausdorff_pose].distance.hausdorff);
   std::filesystem::remove_all(dir);
 }
+
+TEST(Evaluation, CreasesKeepTheEdgesOfABox) {
+  // The cube set's pose 0 is a sharp-edged box: with creases at 60 degrees the
+  // quads follow its edges and the Hausdorff distance drops.
+  const std::string dir = shared_data_dir();
+  if (dir.empty() || !std::filesystem::is_directory(dir + "/cube")) GTEST_SKIP() << "shared data absent";
+  const Poses all = DAQM::read_pose_set({dir + "/cube"});
+  const Poses box(all.reference_mesh());
+  double hausdorff[2];
+  for (int crease = 0; crease < 2; ++crease) {
+    Mesh quad;
+    const auto q = DAQM::quadrangulate_poses(box.reference_mesh(), box, quad,
+                                             DAQM::parameters::number_of_output_faces(2000, DAQM::parameters::crease_angle(crease ? 60. : 0.)));
+    // A mesh that fits the box exactly is the slow case of the bounded-error
+    // Hausdorff distance: 1e-3 of the diagonal is plenty here.
+    hausdorff[crease] = DAQM::evaluate_quad_mesh(box.reference_mesh(), box, quad, q.embedding,
+                                                 DAQM::parameters::hausdorff_error_bound(1e-3))
+                            .worst.hausdorff_relative;
+  }
+  EXPECT_LT(hausdorff[1], 0.7 * hausdorff[0]) << "without creases " << hausdorff[0] << ", with " << hausdorff[1];
+}

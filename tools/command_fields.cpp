@@ -33,9 +33,9 @@ void run_fields(const Fields_options& o) {
   auto lattice_point = mesh.add_property_map<V, Eigen::Vector3d>("v:daqm_lattice_point").first;
   Progress_line progress(!o.quiet);
   DAQM::Any_combiner combiner(o.combine);
-  const auto np = DAQM::parameters::number_of_threads(
+  const auto np = DAQM::parameters::crease_angle(o.crease, DAQM::parameters::number_of_threads(
       o.threads, DAQM::parameters::progress_callback(DAQM::Progress_callback(std::ref(progress)),
-                                                     CGAL::parameters::random_seed(o.seed).number_of_iterations(o.iterations)));
+                                                     CGAL::parameters::random_seed(o.seed).number_of_iterations(o.iterations))));
   DAQM::compute_deformation_metric(mesh, poses, DAQM::Any_pose_metric(o.metric), combiner, DAQM::Any_guidance(o.guidance),
                                    metric, guidance, np);
   // --faces counts final quads: one midpoint subdivision makes about four per lattice cell.

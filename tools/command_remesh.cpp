@@ -47,9 +47,10 @@ void run_remesh(const Remesh_options& o) {
       DAQM::parameters::orientation_guidance(DAQM::Any_guidance(o.guidance),
       DAQM::parameters::number_of_output_faces(o.faces,
       DAQM::parameters::quad_dominant(o.quad_dominant,
+      DAQM::parameters::crease_angle(o.crease,
       DAQM::parameters::number_of_threads(o.threads,
       DAQM::parameters::progress_callback(DAQM::Progress_callback(std::ref(progress)),
-      CGAL::parameters::random_seed(o.seed).number_of_iterations(o.iterations)))))))));
+      CGAL::parameters::random_seed(o.seed).number_of_iterations(o.iterations))))))))));
   progress.finish();
   const DAQM::Quadrangulation_report& r = result.report;
 
@@ -78,7 +79,7 @@ void run_remesh(const Remesh_options& o) {
     nlohmann::json j;
     j["input"] = {{"poses", poses.number_of_poses()}, {"vertices", ref.number_of_vertices()}, {"faces", ref.number_of_faces()}};
     j["options"] = {{"metric", o.metric}, {"combine", o.combine}, {"guidance", o.guidance}, {"faces", o.faces},
-                    {"quad_dominant", o.quad_dominant}, {"seed", o.seed}, {"threads", o.threads}};
+                    {"quad_dominant", o.quad_dominant}, {"crease", o.crease}, {"seed", o.seed}, {"threads", o.threads}};
     j["output"] = counts;
     j["fields"] = {{"refinement_levels", r.refinement_levels}, {"vertices", r.field_vertices},
                    {"lattice_scale", r.position_field.lattice_scale}, {"sizing_attempts", r.sizing_attempts},
@@ -98,18 +99,18 @@ void run_remesh(const Remesh_options& o) {
     if (!out) throw DAQM::Input_error("cannot write report " + o.report);
     out << j.dump(2) << '\n';
   }
-  std::cout << std::left << std::setw(30) << "input poses / vertices / faces" << poses.number_of_poses() << " / "
+  std::cout << std::left << std::setw(32) << "input poses / vertices / faces" << poses.number_of_poses() << " / "
             << ref.number_of_vertices() << " / " << ref.number_of_faces() << '\n'
-            << std::setw(30) << "metric / combine / guidance" << o.metric << " / " << o.combine << " / " << o.guidance << '\n'
-            << std::setw(30) << "quad mesh faces / target" << counts["faces"] << " / " << o.faces << "  (quads "
+            << std::setw(32) << "metric / combine / guidance" << o.metric << " / " << o.combine << " / " << o.guidance << '\n'
+            << std::setw(32) << "quad mesh faces / target" << counts["faces"] << " / " << o.faces << "  (quads "
             << counts["quads"] << ", vertices " << counts["vertices"] << ", irregular " << counts["irregular_vertices"] << ")\n"
-            << std::setw(30) << "boundary edges / euler" << counts["boundary_edges"] << " / " << counts["euler_characteristic"]
+            << std::setw(32) << "boundary edges / euler" << counts["boundary_edges"] << " / " << counts["euler_characteristic"]
             << "  (input euler " << long(ref.number_of_vertices()) - long(ref.number_of_edges()) + long(ref.number_of_faces()) << ")\n"
-            << std::setw(30) << "time metric / fields / extract" << r.seconds_metric << " / " << r.seconds_fields << " / "
+            << std::setw(32) << "time metric / fields / extract" << r.seconds_metric << " / " << r.seconds_fields << " / "
             << r.seconds_extraction << " s (total " << total_s << " s)\n";
   if (o.evaluate) print_evaluation(std::cout, evaluation);
-  if (!o.out.empty()) std::cout << std::setw(30) << "quad mesh written to" << o.out << '\n';
-  if (!o.poses_out.empty()) std::cout << std::setw(30) << "every pose written to" << o.poses_out << '\n';
+  if (!o.out.empty()) std::cout << std::setw(32) << "quad mesh written to" << o.out << '\n';
+  if (!o.poses_out.empty()) std::cout << std::setw(32) << "every pose written to" << o.poses_out << '\n';
 }
 
 } // namespace

@@ -5,6 +5,7 @@
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <cmath>
 #include <functional>
 #include <string>
 
@@ -37,6 +38,7 @@ DAQM_PARAMETER_TAG(face_count_tolerance)
 DAQM_PARAMETER_TAG(hausdorff_error_bound)
 DAQM_PARAMETER_TAG(maximum_embedding_distance)
 DAQM_PARAMETER_TAG(store_vertex_distances)
+DAQM_PARAMETER_TAG(crease_angle)
 #undef DAQM_PARAMETER_TAG
 } // namespace internal_np
 
@@ -92,6 +94,9 @@ DAQM_PARAMETER_FUNCTION(hausdorff_error_bound)
 DAQM_PARAMETER_FUNCTION(maximum_embedding_distance)
 /// Keep, per pose, the distance of every input vertex to the deformed quad mesh (default false).
 DAQM_PARAMETER_FUNCTION(store_vertex_distances)
+/// Dihedral angle in degrees (between face normals) above which an edge of the reference is a
+/// crease: the fields align to it and the quad mesh keeps it, like a boundary (default 0: none).
+DAQM_PARAMETER_FUNCTION(crease_angle)
 #undef DAQM_PARAMETER_FUNCTION
 } // namespace parameters
 
@@ -99,6 +104,12 @@ namespace internal {
 template <typename NP, typename Tag, typename D>
 auto choose(const NP& np, Tag tag, const D& d) {
   return CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, tag), d);
+}
+/// `Triangle_domain::crease_cosine` from the `crease_angle` named parameter.
+template <typename NP>
+double crease_cosine(const NP& np) {
+  const double degrees = choose(np, internal_np::crease_angle_t{}, 0.);
+  return degrees > 0. ? std::cos(degrees * 3.14159265358979323846 / 180.) : -2.;
 }
 /// The `vertex_point_map` named parameter, or the mesh's own points.
 template <typename Mesh, typename NP>

@@ -225,7 +225,7 @@ Position_field_report compute_position_field(const TriangleMesh& mesh, FaceMetri
   if (!(number_of_faces > 0.)) throw std::invalid_argument("compute_position_field: number_of_faces must be positive");
   const internal::Cross_field_options o(np);
   const internal::Field_problem<TriangleMesh> problem(mesh, internal::reference_point_map(mesh, np), face_metric_map,
-                                                      face_guidance_map);
+                                                      face_guidance_map, internal::crease_cosine(np));
   std::vector<Eigen::Vector3d> cross, position;
   for (std::size_t v = 0; v < problem.domain.number_of_vertices(); ++v)
     cross.push_back(get(vertex_cross_map, problem.domain.vertices[v]));
@@ -249,7 +249,7 @@ compute_fields(const TriangleMesh& mesh, FaceMetricMap face_metric_map, FaceGuid
   if (!(number_of_faces > 0.)) throw std::invalid_argument("compute_fields: number_of_faces must be positive");
   const internal::Cross_field_options o(np);
   const internal::Field_problem<TriangleMesh> problem(mesh, internal::reference_point_map(mesh, np), face_metric_map,
-                                                      face_guidance_map);
+                                                      face_guidance_map, internal::crease_cosine(np));
   std::vector<Eigen::Vector3d> cross, position;
   const Cross_field_report cross_report = internal::solve_cross_field(problem, o, cross);
   const double h = std::sqrt(internal::g_area(problem.domain, face_metric_map) / number_of_faces);

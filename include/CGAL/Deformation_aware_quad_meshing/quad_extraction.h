@@ -175,7 +175,7 @@ Work_mesh extract_quad_dominant(const Domain& d, const std::vector<Lattice_frame
   std::vector<char> on_boundary(nv, 0);
   for (std::size_t f = 0; f < d.number_of_faces(); ++f)
     for (int k = 0; k < 3; ++k)
-      if (d.face_neighbours[f][k] < 0) {
+      if (d.is_feature_edge(f, k)) {
         const std::uint32_t a = d.triangles[f][k], b = d.triangles[f][(k + 1) % 3];
         boundary_edges[a].push_back({a, b});
         boundary_edges[b].push_back({a, b});
@@ -203,7 +203,11 @@ Work_mesh extract_quad_dominant(const Domain& d, const std::vector<Lattice_frame
       if (!on_boundary[m]) continue;
       boundary = true;
       const auto& be = boundary_edges[m];
-      if (be.size() == 2) {
+      if (be.size() > 2) {
+        // Three or more feature lines meet (a box corner): keep it.
+        if (!corner) placed = to_point(d.reference_points[m]);
+        corner = true;
+      } else if (be.size() == 2) {
         const Eigen::Vector3d t0 = (d.reference_points[be[0][1]] - d.reference_points[be[0][0]]).normalized();
         const Eigen::Vector3d t1 = (d.reference_points[be[1][1]] - d.reference_points[be[1][0]]).normalized();
         if (t0.dot(t1) < 0.7) {
@@ -324,7 +328,7 @@ inline Refined_triangles refine_midpoint(const std::vector<Eigen::Vector3d>& poi
 /// `vertex_cross_map` and `vertex_position_field_map` are the outputs of
 /// `compute_cross_field()` and `compute_position_field()`, `lattice_scale` the
 /// latter's `Position_field_report::lattice_scale`.
-/// Named parameters: `vertex_point_map` of `mesh`.
+/// Named parameters: `vertex_point_map` of `mesh`, `crease_angle` (as for the fields).
 template <typename TriangleMesh, typename FaceMetricMap, typename VertexCrossMap, typename VertexPositionFieldMap,
           typename PolygonMesh, typename NamedParameters = CGAL::parameters::Default_named_parameters>
 Extraction_report extract_quad_dominant_mesh(const TriangleMesh& mesh, FaceMetricMap face_metric_map,
@@ -332,7 +336,8 @@ Extraction_report extract_quad_dominant_mesh(const TriangleMesh& mesh, FaceMetri
                                              VertexPositionFieldMap vertex_position_field_map, double lattice_scale,
                                              PolygonMesh& quad_mesh,
                                              const NamedParameters& np = CGAL::parameters::default_values()) {
-  const internal::Triangle_domain<TriangleMesh> domain(mesh, internal::reference_point_map(mesh, np));
+  internal::Triangle_domain<TriangleMesh> domain(mesh, internal::reference_point_map(mesh, np));
+  domain.crease_cosine = internal::crease_cosine(np);
   std::vector<internal::Boundary_tangents> tangents;
   const auto no_guidance = CGAL::Constant_property_map<typename internal::Triangle_domain<TriangleMesh>::face_descriptor,
                                                        Guidance_direction>(Guidance_direction());

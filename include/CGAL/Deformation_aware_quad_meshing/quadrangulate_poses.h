@@ -97,7 +97,7 @@ inline std::size_t final_face_count(const Work_mesh& m, bool quad_dominant) {
 /// (`Approximate_maximum_combiner()`), `orientation_guidance`
 /// (`Curvature_guidance()`), `number_of_output_faces` (1000; final faces,
 /// matched within a few percent), `quad_dominant` (false), `random_seed`,
-/// `face_count_tolerance` (0.02), `number_of_iterations`, `guidance_weight`, `boundary_alignment`,
+/// `face_count_tolerance` (0.02), `crease_angle` (0: none), `number_of_iterations`, `guidance_weight`, `boundary_alignment`,
 /// `number_of_threads`, `progress_callback`, `vertex_point_map` (pose 0).
 template <typename TriangleMesh, typename PoseRange, typename PolygonMesh,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -155,7 +155,7 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   auto ffim = get(CGAL::face_index, fine_mesh);
   const internal::Field_problem<internal::Work_mesh> problem(
       fine_mesh, get(CGAL::vertex_point, fine_mesh), boost::make_iterator_property_map(fine_metric.begin(), ffim),
-      boost::make_iterator_property_map(fine_guidance.begin(), ffim));
+      boost::make_iterator_property_map(fine_guidance.begin(), ffim), internal::crease_cosine(np));
   report.field_vertices = problem.domain.number_of_vertices();
   std::vector<Eigen::Vector3d> cross;
   report.cross_field = internal::solve_cross_field(problem, field_options, cross);

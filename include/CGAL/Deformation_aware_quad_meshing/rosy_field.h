@@ -205,14 +205,15 @@ Hierarchy_level finest_level(const Domain& d, FaceMetricMap face_metric, FaceGui
       l.area[v] = 1e-30;
     }
   }
-  // Adjacency from triangle edges; boundary edges (used once) give boundary tangents.
+  // Adjacency from triangle edges; boundary edges and creases give the tangents
+  // the fields align to.
   std::vector<std::vector<std::uint32_t>> adj(nv);
   for (std::size_t f = 0; f < d.number_of_faces(); ++f)
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t a = d.triangles[f][k], b = d.triangles[f][(k + 1) % 3];
       adj[a].push_back(b);
       adj[b].push_back(a);
-      if (d.face_neighbours[f][k] < 0) {
+      if (d.is_feature_edge(f, k)) {
         l.boundary[a] = l.boundary[b] = 1;
         Eigen::Vector3d t = d.reference_points[b] - d.reference_points[a];
         if (t.squaredNorm() > 0.) t.normalize();
@@ -245,10 +246,12 @@ struct Field_problem {
   std::vector<Hierarchy_level> levels;
   std::vector<std::vector<Boundary_tangents>> tangents;  // per level
 
+  /// `crease_cosine`: see `Triangle_domain::crease_cosine`.
   template <typename VertexPointMap, typename FaceMetricMap, typename FaceGuidanceMap>
   Field_problem(const TriangleMesh& mesh, VertexPointMap vpm, FaceMetricMap face_metric_map,
-                FaceGuidanceMap face_guidance_map)
+                FaceGuidanceMap face_guidance_map, double crease_cosine = -2.)
       : domain(mesh, vpm) {
+    domain.crease_cosine = crease_cosine;
     std::vector<Boundary_tangents> finest_tangents;
     levels = build_hierarchy(finest_level(domain, face_metric_map, face_guidance_map, finest_tangents));
     // Boundary tangents of coarse levels: those of a fine vertex on the boundary.
@@ -342,7 +345,7 @@ Cross_field_report compute_cross_field(const TriangleMesh& mesh, FaceMetricMap f
                                        FaceGuidanceMap face_guidance_map, VertexCrossMap vertex_cross_map,
                                        const NamedParameters& np = CGAL::parameters::default_values()) {
   const internal::Field_problem<TriangleMesh> problem(mesh, internal::reference_point_map(mesh, np), face_metric_map,
-                                                      face_guidance_map);
+                                                      face_guidance_map, internal::crease_cosine(np));
   std::vector<Eigen::Vector3d> cross;
   const Cross_field_report report = internal::solve_cross_field(problem, internal::Cross_field_options(np), cross);
   for (std::size_t v = 0; v < problem.domain.number_of_vertices(); ++v) put(vertex_cross_map, problem.domain.vertices[v], cross[v]);

@@ -55,6 +55,18 @@ struct Triangle_domain {
   std::vector<char> degenerate;           // reference face degenerate
   std::vector<char> orientable;           // its normal agrees with its vertex normals in pose 0 (flip test applies)
   std::vector<Eigen::Vector3d> unit_normals;  // reference face normals (0 if degenerate)
+  /// Edges whose two face normals have a smaller cosine are creases, which the
+  /// fields follow and the extraction keeps like boundaries (-2: none).
+  double crease_cosine = -2.;
+
+  /// Edge k of face f is a boundary edge or a crease. A crease is reported
+  /// from one of its two faces only, so that every edge counts once.
+  bool is_feature_edge(std::size_t f, int k) const {
+    const std::int64_t g = face_neighbours[f][k];
+    if (g < 0) return true;
+    return std::int64_t(f) < g && !degenerate[f] && !degenerate[std::size_t(g)] &&
+           unit_normals[f].dot(unit_normals[std::size_t(g)]) < crease_cosine;
+  }
   std::vector<Eigen::Vector3d> vertex_normals;
   std::vector<std::size_t> vertex_face_offsets;  // CSR: faces incident to each vertex
   std::vector<std::uint32_t> vertex_faces;
