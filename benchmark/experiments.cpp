@@ -74,18 +74,17 @@ bool run_peer(const char* env, const std::string& args_before_out, const DAQM::P
 
 void write_csv(const fs::path& file, const std::vector<Method_result>& results) {
   std::ofstream out(file);
-  out << "method,metric,combine,faces,quads,irregular_vertices,pose,hausdorff,hausdorff_relative,mean_distance_relative,"
-         "corner_angle_deviation_mean_deg,corner_angle_deviation_p95_deg,min_angle_deg,max_angle_deg,scaled_jacobian_min,"
-         "scaled_jacobian_p5\n";
+  out << "method,metric,combine,faces,quads,irregular_vertices,pose";
+  for (const auto& measure : DAQM::named_measures({})) out << ',' << measure.first;
+  out << '\n';
   out.precision(8);
   for (const auto& r : results)
-    for (const auto& p : r.evaluation.poses)
+    for (const auto& p : r.evaluation.poses) {
       out << r.name << ',' << r.metric << ',' << r.combine << ',' << r.evaluation.counts.faces << ','
-          << r.evaluation.counts.quads << ',' << r.evaluation.counts.irregular_vertices << ',' << p.index << ','
-          << p.distance.hausdorff << ',' << p.hausdorff_relative << ',' << p.mean_distance_relative << ','
-          << p.shape.corner_angle_deviation_mean_deg << ',' << p.shape.corner_angle_deviation_p95_deg << ','
-          << p.shape.min_angle_deg << ',' << p.shape.max_angle_deg << ',' << p.shape.scaled_jacobian_min << ','
-          << p.shape.scaled_jacobian_p5 << '\n';
+          << r.evaluation.counts.quads << ',' << r.evaluation.counts.irregular_vertices << ',' << p.index;
+      for (const auto& measure : DAQM::named_measures(p)) out << ',' << measure.second;
+      out << '\n';
+    }
 }
 
 /// Reference-pose mesh minus extremal mesh, per input vertex, in three poses:

@@ -1,29 +1,21 @@
 // Extraction, pure quads and transfer (section 6): topology, counts, shapes.
 #include "test_meshes.h"
 
-#include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
-#include <CGAL/Polygon_mesh_processing/manifoldness.h>
 
 using namespace daqm_test;
 
 namespace {
 
-/// Counts of a polygon mesh, as the issue states them.
-struct Topology {
-  std::size_t faces = 0, quads = 0, vertices = 0, boundary_edges = 0, components = 0;
-  long euler = 0;
+/// The library's element counts, and whether the mesh is a valid polygon mesh.
+struct Topology : DAQM::Mesh_element_counts {
   bool valid = false;
 };
 
 Topology topology(const Mesh& m) {
   Topology t;
+  static_cast<DAQM::Mesh_element_counts&>(t) = DAQM::count_mesh_elements(m);
   t.valid = CGAL::is_valid_polygon_mesh(m);
-  t.faces = m.number_of_faces();
-  t.vertices = m.number_of_vertices();
-  for (Face f : m.faces()) t.quads += CGAL::degree(f, m) == 4;
-  for (auto e : m.edges()) t.boundary_edges += m.is_border(e);
-  t.euler = long(m.number_of_vertices()) - long(m.number_of_edges()) + long(m.number_of_faces());
   return t;
 }
 
@@ -63,7 +55,7 @@ TEST(QuadMesh, ClosedGenusZeroAndOneStayClosedWithTheirEulerCharacteristic) {
     EXPECT_TRUE(t.valid);
     EXPECT_EQ(t.quads, t.faces) << "genus " << genus;
     EXPECT_EQ(t.boundary_edges, 0u);
-    EXPECT_EQ(t.euler, 2 - 2 * genus);
+    EXPECT_EQ(t.euler_characteristic, 2 - 2 * genus);
     EXPECT_NEAR(double(t.faces), 800., 40.) << "genus " << genus << " attempts " << r.report.sizing_attempts;
     if (std::getenv("DAQM_DUMP")) CGAL::IO::write_polygon_mesh("/tmp/dev/genus" + std::to_string(genus) + ".obj", quad);
     EXPECT_LT(r.embedding.max_distance, 1e-9);
@@ -175,11 +167,9 @@ TEST(QuadMesh, SharedPoseSetsGiveValidQuadMeshesInEveryPose) {
       EXPECT_TRUE(t.valid) << what;
       EXPECT_EQ(t.quads, t.faces) << what;
       EXPECT_EQ(t.boundary_edges == 0, input.boundary_edges == 0) << what;
-      EXPECT_EQ(t.euler, input.euler) << what;
+      EXPECT_EQ(t.euler_characteristic, input.euler_characteristic) << what;
       EXPECT_NEAR(double(t.faces), 3000., 150.) << what;
-      std::vector<Mesh::Halfedge_index> pinched;
-      CGAL::Polygon_mesh_processing::non_manifold_vertices(quad, std::back_inserter(pinched));
-      EXPECT_TRUE(pinched.empty()) << what;
+      EXPECT_EQ(t.non_manifold_vertices, 0u) << what;
       // Every pose: same connectivity, vertices on that pose's surface.
       for (std::size_t i = 0; i < poses.number_of_poses(); ++i) {
         Mesh pose_mesh = ref;
@@ -187,9 +177,7 @@ TEST(QuadMesh, SharedPoseSetsGiveValidQuadMeshesInEveryPose) {
         const DAQM::Reference_locator<Mesh> on_pose(pose_mesh);
         Mesh moved = quad;
         DAQM::deform_to_pose(r.embedding, ref, poses.pose_point_map(i), moved, moved.points());
-        CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(pose_mesh);
-        const double diag = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                                      CGAL::square(box.zmax() - box.zmin()));
+        const double diag = DAQM::internal::bounding_box_diagonal(pose_mesh, pose_mesh.points());
         double worst = 0.;
         for (Vertex v : moved.vertices())
           worst = std::max(worst, std::sqrt(CGAL::squared_distance(moved.point(v), on_pose.closest_point(moved.point(v)))));
@@ -216,7 +204,7 @@ TEST(QuadMesh, SeveralComponentsEachKeepTheirTopology) {
   const Topology t = topology(quad);
   EXPECT_TRUE(t.valid);
   EXPECT_EQ(t.quads, t.faces);
-  EXPECT_EQ(t.euler, 2 + 0);  // sphere 2, torus 0
+  EXPECT_EQ(t.euler_characteristic, 2 + 0);  // sphere 2, torus 0
   std::vector<std::size_t> component(quad.number_of_faces());
   auto fcm = CGAL::make_property_map(component);
   EXPECT_EQ(CGAL::Polygon_mesh_processing::connected_components(quad, fcm), 2u);

@@ -48,8 +48,7 @@ void run_evaluate(const Evaluate_options& o) {
       DAQM::parameters::number_of_threads(o.threads,
       DAQM::parameters::progress_callback(DAQM::Progress_callback(std::ref(progress))))))));
   progress.finish();
-  std::vector<std::string> files;
-  for (std::size_t i = 0; i < poses.number_of_poses(); ++i) files.push_back(poses.pose_name(i));
+  const std::vector<std::string> files = pose_files(poses);
 
   if (!o.report.empty()) {
     nlohmann::json j;

@@ -90,9 +90,7 @@ void run_remesh(const Remesh_options& o) {
     j["timings_s"] = {{"load", load_s}, {"metric", r.seconds_metric}, {"fields", r.seconds_fields},
                       {"extraction", r.seconds_extraction}, {"total", total_s}};
     if (o.evaluate) {
-      std::vector<std::string> files;
-      for (std::size_t i = 0; i < poses.number_of_poses(); ++i) files.push_back(poses.pose_name(i));
-      add_evaluation(j, evaluation, files);
+      add_evaluation(j, evaluation, pose_files(poses));
       j["timings_s"]["evaluation"] = evaluation_s;
     }
     std::ofstream out(o.report);

@@ -21,26 +21,17 @@ inline nlohmann::json counts_json(const CGAL::Deformation_aware_quad_meshing::Me
           {"euler_characteristic", c.euler_characteristic}};
 }
 
-/// Column names of one pose row, in the order of `pose_values()`.
-inline const std::vector<std::string>& pose_measure_names() {
-  static const std::vector<std::string> n = {
-      "hausdorff", "hausdorff_relative", "hausdorff_quad_to_pose", "hausdorff_pose_to_quad", "mean_distance",
-      "mean_distance_relative", "corner_angle_deviation_mean_deg", "corner_angle_deviation_p95_deg", "min_angle_deg",
-      "max_angle_deg", "scaled_jacobian_min", "scaled_jacobian_p5"};
-  return n;
-}
-
-inline std::vector<double> pose_values(const CGAL::Deformation_aware_quad_meshing::Pose_evaluation& p) {
-  return {p.distance.hausdorff, p.hausdorff_relative, p.distance.a_to_b, p.distance.b_to_a, p.distance.mean,
-          p.mean_distance_relative, p.shape.corner_angle_deviation_mean_deg, p.shape.corner_angle_deviation_p95_deg,
-          p.shape.min_angle_deg, p.shape.max_angle_deg, p.shape.scaled_jacobian_min, p.shape.scaled_jacobian_p5};
-}
-
 inline nlohmann::json measures_json(const CGAL::Deformation_aware_quad_meshing::Pose_evaluation& p) {
   nlohmann::json j;
-  const auto values = pose_values(p);
-  for (std::size_t k = 0; k < values.size(); ++k) j[pose_measure_names()[k]] = values[k];
+  for (const auto& [name, value] : CGAL::Deformation_aware_quad_meshing::named_measures(p)) j[name] = value;
   return j;
+}
+
+/// The pose files of a set, in pose order.
+inline std::vector<std::string> pose_files(const CGAL::Deformation_aware_quad_meshing::Pose_set<>& poses) {
+  std::vector<std::string> files;
+  for (std::size_t i = 0; i < poses.number_of_poses(); ++i) files.push_back(poses.pose_name(i));
+  return files;
 }
 
 /// Adds "poses", "worst" and the measuring conventions to `report`.
@@ -67,12 +58,12 @@ inline void write_evaluation_csv(const std::string& file, const CGAL::Deformatio
   std::ofstream out(file);
   if (!out) throw CGAL::Deformation_aware_quad_meshing::Input_error("cannot write " + file);
   out << "index,file";
-  for (const auto& n : pose_measure_names()) out << ',' << n;
+  for (const auto& measure : CGAL::Deformation_aware_quad_meshing::named_measures({})) out << ',' << measure.first;
   out << '\n';
   out.precision(10);
   for (const auto& p : e.poses) {
     out << p.index << ',' << (p.index < files.size() ? files[p.index] : std::string());
-    for (double v : pose_values(p)) out << ',' << v;
+    for (const auto& measure : CGAL::Deformation_aware_quad_meshing::named_measures(p)) out << ',' << measure.second;
     out << '\n';
   }
 }

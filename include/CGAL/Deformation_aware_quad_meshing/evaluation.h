@@ -13,6 +13,7 @@
 #include <boost/property_map/property_map.hpp>
 
 #include <sstream>
+#include <utility>
 #include <thread>
 
 namespace CGAL {
@@ -31,6 +32,23 @@ struct Pose_evaluation {
   /// quad mesh; filled with `store_vertex_distances(true)`.
   std::vector<double> input_vertex_distance;
 };
+
+/// \ingroup PkgDAQMRef
+/// The measures of one pose under the names reports use (JSON keys, CSV columns).
+inline std::vector<std::pair<const char*, double>> named_measures(const Pose_evaluation& p) {
+  return {{"hausdorff", p.distance.hausdorff},
+          {"hausdorff_relative", p.hausdorff_relative},
+          {"hausdorff_quad_to_pose", p.distance.a_to_b},
+          {"hausdorff_pose_to_quad", p.distance.b_to_a},
+          {"mean_distance", p.distance.mean},
+          {"mean_distance_relative", p.mean_distance_relative},
+          {"corner_angle_deviation_mean_deg", p.shape.corner_angle_deviation_mean_deg},
+          {"corner_angle_deviation_p95_deg", p.shape.corner_angle_deviation_p95_deg},
+          {"min_angle_deg", p.shape.min_angle_deg},
+          {"max_angle_deg", p.shape.max_angle_deg},
+          {"scaled_jacobian_min", p.shape.scaled_jacobian_min},
+          {"scaled_jacobian_p5", p.shape.scaled_jacobian_p5}};
+}
 
 /// \ingroup PkgDAQMRef
 struct Quad_mesh_evaluation {
@@ -125,17 +143,14 @@ Quad_mesh_evaluation evaluate_quad_mesh(const TriangleMesh& reference_mesh, cons
     e.index = i;
     const auto pose_map = boost::make_iterator_property_map(pose_points.begin(), rvim);
     std::vector<Point> quad_points(CGAL::num_vertices(quad_mesh));
-    deform_to_pose(embedding, reference_mesh, pose_map, quad_mesh, boost::make_iterator_property_map(quad_points.begin(), qvim));
+    const auto quad_map = boost::make_iterator_property_map(quad_points.begin(), qvim);
+    deform_to_pose(embedding, reference_mesh, pose_map, quad_mesh, quad_map);
     const internal::Distance_mesh triangles = triangulate_along_shorter_diagonals(quad_mesh, quad_points);
-    e.distance = surface_distance(triangles, triangles.points(), reference_mesh, pose_map, distance_options);
+    e.distance = surface_distance(triangles, triangles.points(), reference_mesh, pose_map, distance_options,
+                                  store ? &e.input_vertex_distance : nullptr);
     e.hausdorff_relative = e.distance.hausdorff / diagonal;
     e.mean_distance_relative = e.distance.mean / diagonal;
-    e.shape = quad_shape_statistics(quad_mesh, boost::make_iterator_property_map(quad_points.begin(), qvim));
-    if (store) {
-      const internal::Triangle_distance_tree<internal::Distance_mesh, decltype(triangles.points())> tree(triangles, triangles.points());
-      e.input_vertex_distance.resize(pose_points.size());
-      for (std::size_t v = 0; v < pose_points.size(); ++v) e.input_vertex_distance[v] = tree.distance(pose_points[v]);
-    }
+    e.shape = quad_shape_statistics(quad_mesh, quad_map);
   };
 
   // Poses are read one at a time (a PoseRange may stream them from disk) and

@@ -198,37 +198,36 @@ Work_mesh extract_quad_dominant(const Domain& d, const std::vector<Lattice_frame
       const double dist = CGAL::squared_distance(p, target);
       if (dist < best) { best = dist; placed = p; }
     };
-    bool boundary = false, corner = false;
-    for (std::uint32_t m : members[s]) {
-      if (!on_boundary[m]) continue;
-      boundary = true;
+    // A corner stays a vertex: of the boundary or of feature lines (the first
+    // member met), else a cone point of the surface (a box corner: angle
+    // deficit over 30 deg; the deepest member), which the cluster around it
+    // would otherwise cut off.
+    auto is_line_corner = [&](std::uint32_t m) {
       const auto& be = boundary_edges[m];
-      if (be.size() > 2) {
-        // Three or more feature lines meet (a box corner): keep it.
-        if (!corner) placed = to_point(d.reference_points[m]);
-        corner = true;
-      } else if (be.size() == 2) {
-        const Eigen::Vector3d t0 = (d.reference_points[be[0][1]] - d.reference_points[be[0][0]]).normalized();
-        const Eigen::Vector3d t1 = (d.reference_points[be[1][1]] - d.reference_points[be[1][0]]).normalized();
-        if (t0.dot(t1) < 0.7) {
-          // A corner of the boundary stays a vertex (the first one met).
-          if (!corner) placed = to_point(d.reference_points[m]);
-          corner = true;
-        }
+      if (be.size() > 2) return true;  // three or more lines meet
+      if (be.size() < 2) return false;
+      const Eigen::Vector3d t0 = (d.reference_points[be[0][1]] - d.reference_points[be[0][0]]).normalized();
+      const Eigen::Vector3d t1 = (d.reference_points[be[1][1]] - d.reference_points[be[1][0]]).normalized();
+      return t0.dot(t1) < 0.7;
+    };
+    bool boundary = false;
+    std::int64_t kept = -1;
+    for (std::uint32_t m : members[s])
+      if (on_boundary[m]) {
+        boundary = true;
+        if (kept < 0 && is_line_corner(m)) kept = m;
       }
-    }
-    if (corner) { work.point(v) = placed; continue; }
-    // A cone point of the surface (a box corner: angle deficit over 30 deg)
-    // stays a vertex too; otherwise the cluster around it cuts it off.
     double deepest = 0.5;
     if (!boundary)
       for (std::uint32_t m : members[s])
         if (angle_deficit[m] > deepest) {
           deepest = angle_deficit[m];
-          placed = to_point(d.reference_points[m]);
-          corner = true;
+          kept = m;
         }
-    if (corner) { work.point(v) = placed; continue; }
+    if (kept >= 0) {
+      work.point(v) = to_point(d.reference_points[std::size_t(kept)]);
+      continue;
+    }
     for (std::uint32_t m : members[s]) {
       if (boundary) {
         for (const auto& e : boundary_edges[m])

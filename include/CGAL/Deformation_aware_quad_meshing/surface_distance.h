@@ -110,22 +110,31 @@ double mean_distance(const TriangleMesh& from, VertexPointMap vpm, const Tree& t
 
 /// \ingroup PkgDAQMRef
 /// Two-sided distances between triangle meshes `a` and `b` at the points of
-/// `vpm_a` and `vpm_b` (see `Surface_distance_options`). Sequential: it is
-/// called once per pose, and poses run in parallel.
+/// `vpm_a` and `vpm_b` (see `Surface_distance_options`). With
+/// `b_vertex_distances`, also the distance of every vertex of `b` (by its
+/// vertex index) to `a`. Sequential: it is called once per pose, and poses
+/// run in parallel.
 template <typename TriangleMeshA, typename VertexPointMapA, typename TriangleMeshB, typename VertexPointMapB>
 Surface_distance surface_distance(const TriangleMeshA& a, VertexPointMapA vpm_a, const TriangleMeshB& b,
-                                  VertexPointMapB vpm_b, const Surface_distance_options& o = {}) {
+                                  VertexPointMapB vpm_b, const Surface_distance_options& o = {},
+                                  std::vector<double>* b_vertex_distances = nullptr) {
   namespace PMP = CGAL::Polygon_mesh_processing;
   Surface_distance d;
   d.error_bound = o.error_bound;
   const auto np_a = CGAL::parameters::vertex_point_map(vpm_a).geom_traits(internal::Distance_kernel());
   const auto np_b = CGAL::parameters::vertex_point_map(vpm_b).geom_traits(internal::Distance_kernel());
+  // Two one-sided calls rather than the symmetric one: both directions are reported.
   d.a_to_b = PMP::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(a, b, o.error_bound, np_a, np_b);
   d.b_to_a = PMP::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(b, a, o.error_bound, np_b, np_a);
   d.hausdorff = std::max(d.a_to_b, d.b_to_a);
   const internal::Triangle_distance_tree<TriangleMeshA, VertexPointMapA> tree_a(a, vpm_a);
   const internal::Triangle_distance_tree<TriangleMeshB, VertexPointMapB> tree_b(b, vpm_b);
   d.mean = 0.5 * (internal::mean_distance(a, vpm_a, tree_b, o.samples) + internal::mean_distance(b, vpm_b, tree_a, o.samples));
+  if (b_vertex_distances) {
+    auto vim = CGAL::get_initialized_vertex_index_map(b);
+    b_vertex_distances->assign(CGAL::num_vertices(b), 0.);
+    for (auto v : CGAL::vertices(b)) (*b_vertex_distances)[get(vim, v)] = tree_a.distance(get(vpm_b, v));
+  }
   return d;
 }
 
