@@ -174,30 +174,51 @@ TEST(Evaluation, QuadMeshesOfOpenSurfacesStayOnTheirBoundary) {
 
 namespace {
 
-/// Worst-pose Hausdorff distance of a mesh made with `combine` and the shape metric.
-DAQM::Quad_mesh_evaluation shape_metric_mesh(const Poses& poses, const char* combine, double faces) {
+/// Evaluation in every pose of a mesh made with `combine` and the shape metric.
+DAQM::Quad_mesh_evaluation shape_metric_mesh(const Poses& poses, const char* combine, double faces, double crease,
+                                             double error_bound) {
   Mesh quad;
   const auto q = DAQM::quadrangulate_poses(
       poses.reference_mesh(), poses, quad,
       DAQM::parameters::pose_metric(DAQM::Any_pose_metric("shape"),
       DAQM::parameters::extremal_combiner(DAQM::Any_combiner(combine),
-      DAQM::parameters::number_of_output_faces(faces, DAQM::parameters::face_count_tolerance(0.01)))));
-  return DAQM::evaluate_quad_mesh(poses.reference_mesh(), poses, quad, q.embedding);
+      DAQM::parameters::number_of_output_faces(faces, DAQM::parameters::face_count_tolerance(0.01,
+      DAQM::parameters::crease_angle(crease))))));
+  return DAQM::evaluate_quad_mesh(poses.reference_mesh(), poses, quad, q.embedding,
+                                  DAQM::parameters::hausdorff_error_bound(error_bound));
+}
+
+/// Paper section 7: at equal face count (within 3 %), the mesh made for all
+/// poses is no farther from its worst pose than the mesh made for pose 0.
+void expect_extremal_metric_better_in_worst_pose(const std::string& set, double crease, double error_bound) {
+  const std::string dir = shared_data_dir();
+  if (dir.empty() || !std::filesystem::is_directory(dir + "/" + set)) GTEST_SKIP() << "shared data absent";
+  const Poses poses = DAQM::read_pose_set({dir + "/" + set});
+  const DAQM::Quad_mesh_evaluation reference = shape_metric_mesh(poses, "reference", 3000., crease, error_bound);
+  const DAQM::Quad_mesh_evaluation extremal = shape_metric_mesh(poses, "max", 3000., crease, error_bound);
+  EXPECT_NEAR(double(extremal.counts.faces) / double(reference.counts.faces), 1., 0.03);
+  EXPECT_LE(extremal.worst.hausdorff_relative, reference.worst.hausdorff_relative)
+      << set << ": max " << extremal.worst.hausdorff_relative << ", reference " << reference.worst.hausdorff_relative;
+  if (crease > 0.) {
+    // Pose 0 of a set with creases is a polyhedron both meshes follow edge for
+    // edge: what is left is the error bound. (Quads folded across a crease
+    // once left 1.1 % here.)
+    EXPECT_LT(extremal.poses[0].hausdorff_relative, 2. * error_bound) << set << " pose 0, max";
+    EXPECT_LT(reference.poses[0].hausdorff_relative, 2. * error_bound) << set << " pose 0, reference";
+  }
 }
 
 } // namespace
 
 TEST(Evaluation, ExtremalMetricApproximatesTheWorstPoseOfTheCylinderBetter) {
-  // Paper section 7: at equal face count (within 3 %), the mesh made for all
-  // poses is no farther from its worst pose than the mesh made for pose 0.
-  const std::string dir = shared_data_dir();
-  if (dir.empty() || !std::filesystem::is_directory(dir + "/cylinder")) GTEST_SKIP() << "shared data absent";
-  const Poses poses = DAQM::read_pose_set({dir + "/cylinder"});
-  const DAQM::Quad_mesh_evaluation reference = shape_metric_mesh(poses, "reference", 3000.);
-  const DAQM::Quad_mesh_evaluation extremal = shape_metric_mesh(poses, "max", 3000.);
-  EXPECT_NEAR(double(extremal.counts.faces) / double(reference.counts.faces), 1., 0.03);
-  EXPECT_LE(extremal.worst.hausdorff_relative, reference.worst.hausdorff_relative)
-      << "max " << extremal.worst.hausdorff_relative << ", reference " << reference.worst.hausdorff_relative;
+  expect_extremal_metric_better_in_worst_pose("cylinder", 0., 1e-4);
+}
+
+TEST(Evaluation, ExtremalMetricApproximatesTheWorstPoseOfTheCubeBetter) {
+  // The cube is an elongated box: without creases its sharp edges, cut the
+  // same way in every pose, dominate the error of every mesh (doc/results.md).
+  // Exact fits make the bounded-error distance slow: 1e-3 is enough here.
+  expect_extremal_metric_better_in_worst_pose("cube", 60., 1e-3);
 }
 
 TEST(Evaluation, StreamedPosesGiveTheSameEvaluationAsPosesInMemory) {

@@ -52,10 +52,8 @@ struct Lattice_frame {
   }
 };
 
-/// Whether two boundary tangents make a corner (the position is then pinned).
-inline bool is_corner(const Boundary_tangents& t) {
-  return t[0].squaredNorm() > 0. && t[1].squaredNorm() > 0. && std::abs(t[0].dot(t[1])) < 0.7;
-}
+/// Whether the boundary tangents at a vertex make a corner (the position is then pinned).
+inline bool is_corner(const Boundary_tangents& t) { return is_line_corner(t[0], t[1]); }
 
 /// Lattice frames of a level: the local lattice of every vertex.
 inline std::vector<Lattice_frame> lattice_frames(const Hierarchy_level& l, const std::vector<Eigen::Vector3d>& cross,

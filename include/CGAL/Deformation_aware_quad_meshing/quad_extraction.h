@@ -12,6 +12,7 @@
 #include <CGAL/property_map.h>
 
 #include <map>
+#include <set>
 #include <numeric>
 
 namespace CGAL {
@@ -189,6 +190,7 @@ Work_mesh extract_quad_dominant(const Domain& d, const std::vector<Lattice_frame
       angle_deficit[t[k]] -= std::atan2(a.cross(b).norm(), a.dot(b));
     }
   const Work_kernel::Construct_projected_point_3 project;
+  std::vector<int> rank(nv, 0);  // of a placement: 2 corner, 1 on a boundary or crease, 0 inside
   for (Work_mesh::Vertex_index v : work.vertices()) {
     const std::uint32_t s = std::uint32_t(v);
     const Work_kernel::Point_3 target = to_point(lattice_point[s]);
@@ -202,20 +204,21 @@ Work_mesh extract_quad_dominant(const Domain& d, const std::vector<Lattice_frame
     // member met), else a cone point of the surface (a box corner: angle
     // deficit over 30 deg; the deepest member), which the cluster around it
     // would otherwise cut off.
-    auto is_line_corner = [&](std::uint32_t m) {
+    auto is_corner = [&](std::uint32_t m) {
       const auto& be = boundary_edges[m];
       if (be.size() > 2) return true;  // three or more lines meet
       if (be.size() < 2) return false;
-      const Eigen::Vector3d t0 = (d.reference_points[be[0][1]] - d.reference_points[be[0][0]]).normalized();
-      const Eigen::Vector3d t1 = (d.reference_points[be[1][1]] - d.reference_points[be[1][0]]).normalized();
-      return t0.dot(t1) < 0.7;
+      auto away = [&](const std::array<std::uint32_t, 2>& e) {
+        return Eigen::Vector3d(d.reference_points[e[0] == m ? e[1] : e[0]] - d.reference_points[m]);
+      };
+      return is_line_corner(away(be[0]), away(be[1]));
     };
     bool boundary = false;
     std::int64_t kept = -1;
     for (std::uint32_t m : members[s])
       if (on_boundary[m]) {
         boundary = true;
-        if (kept < 0 && is_line_corner(m)) kept = m;
+        if (kept < 0 && is_corner(m)) kept = m;
       }
     double deepest = 0.5;
     if (!boundary)
@@ -226,8 +229,10 @@ Work_mesh extract_quad_dominant(const Domain& d, const std::vector<Lattice_frame
         }
     if (kept >= 0) {
       work.point(v) = to_point(d.reference_points[std::size_t(kept)]);
+      rank[s] = 2;
       continue;
     }
+    rank[s] = boundary ? 1 : 0;
     for (std::uint32_t m : members[s]) {
       if (boundary) {
         for (const auto& e : boundary_edges[m])
@@ -244,6 +249,85 @@ Work_mesh extract_quad_dominant(const Domain& d, const std::vector<Lattice_frame
     work.point(v) = placed;
   }
 
+  // Placement onto a line can bring clusters whose lattice points were apart
+  // within a fraction of a cell (next to a corner, two clusters on one line):
+  // merge them, the survivor at the better-placed one's point (corner, then
+  // line, then the lower index).
+  auto placed_length = [&](Work_mesh::Vertex_index a, Work_mesh::Vertex_index b) {
+    const Eigen::Vector3d pa(work.point(a).x(), work.point(a).y(), work.point(a).z());
+    const Eigen::Vector3d pb(work.point(b).x(), work.point(b).y(), work.point(b).z());
+    const std::uint32_t ia = std::uint32_t(a);
+    return frames[ia].coordinates(frames[ia].project(pb) - frames[ia].project(pa)).norm();
+  };
+  // Collapses e; the survivor takes vertex `keep`'s point, lattice point and rank.
+  auto merge_into = [&](Work_mesh::Edge_index e, std::uint32_t keep) {
+    const Work_kernel::Point_3 point = work.point(Work_mesh::Vertex_index(keep));
+    const Eigen::Vector3d lattice = lattice_point[keep];
+    const int keep_rank = rank[keep];
+    const std::int64_t s = try_collapse(e);
+    if (s < 0) { ++report.refused_collapses; return false; }
+    work.point(Work_mesh::Vertex_index(std::uint32_t(s))) = point;
+    lattice_point[std::size_t(s)] = lattice;
+    rank[std::size_t(s)] = keep_rank;
+    ++report.collapsed_edges;
+    return true;
+  };
+  std::vector<std::pair<double, Work_mesh::Edge_index>> placed_short;
+  for (Work_mesh::Edge_index e : work.edges()) {
+    const double l = placed_length(work.source(work.halfedge(e)), work.target(work.halfedge(e)));
+    if (l < 0.5) placed_short.push_back({l, e});
+  }
+  std::stable_sort(placed_short.begin(), placed_short.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (const auto& [l0, e] : placed_short) {
+    if (work.is_removed(e)) continue;
+    const Work_mesh::Vertex_index a = work.source(work.halfedge(e)), b = work.target(work.halfedge(e));
+    const std::uint32_t ia = std::uint32_t(a), ib = std::uint32_t(b);
+    if ((rank[ia] == 2 && rank[ib] == 2) || placed_length(a, b) >= 0.5) continue;
+    merge_into(e, rank[ia] > rank[ib] || (rank[ia] == rank[ib] && ia < ib) ? ia : ib);
+  }
+
+  // Boundaries and creases are chains of edges of the clustering: flips and
+  // joins leave these edges alone.
+  std::set<std::pair<std::uint32_t, std::uint32_t>> feature_edges;
+  auto collect_feature_edges = [&] {
+    feature_edges.clear();
+    for (std::size_t f = 0; f < d.number_of_faces(); ++f)
+      for (int k = 0; k < 3; ++k)
+        if (d.is_feature_edge(f, k))
+          feature_edges.insert(std::minmax(find(d.triangles[f][k]), find(d.triangles[f][(k + 1) % 3])));
+  };
+  auto is_feature = [&](Work_mesh::Halfedge_index h) {
+    return work.is_border(CGAL::edge(h, work)) ||
+           feature_edges.count(std::minmax(std::uint32_t(work.source(h)), std::uint32_t(work.target(h)))) > 0;
+  };
+  // Clusters placed along one line can make a flat triangle (a vertex m on
+  // the edge joining two others): flip that edge towards m. (Where that edge
+  // is on the line itself, members of one cluster interleave along it; the
+  // triangle stays.)
+  for (int pass = 0; pass < 4; ++pass) {
+    collect_feature_edges();
+    std::size_t changes = 0;
+    for (Work_mesh::Face_index f : work.faces()) {
+      if (CGAL::degree(f, work) != 3) continue;
+      for (auto h : CGAL::halfedges_around_face(work.halfedge(f), work)) {
+        // h: edge u -> w, m the vertex opposite it.
+        const auto u = work.source(h), w = work.target(h), m = work.target(work.next(h));
+        const Work_kernel::Vector_3 mu = work.point(u) - work.point(m), mw = work.point(w) - work.point(m);
+        const double cosine = mu * mw / std::sqrt(mu.squared_length() * mw.squared_length());
+        if (!(cosine < -0.94)) continue;  // angle at m below 160 degrees
+        const auto o = work.opposite(h);
+        const auto x = work.target(work.next(o));
+        if (!is_feature(h) && CGAL::degree(work.face(o), work) == 3 && x != m && !CGAL::halfedge(m, x, work).second) {
+          CGAL::Euler::flip_edge(h, work);
+          ++changes;
+        }
+        break;
+      }
+    }
+    if (changes == 0) break;
+  }
+  collect_feature_edges();
+
   // Join triangle pairs into quads where they make a lattice cell: both
   // diagonals of the quad about sqrt(2) lattice units, its sides shorter; the
   // most cell-like pairs first.
@@ -252,8 +336,8 @@ Work_mesh extract_quad_dominant(const Domain& d, const std::vector<Lattice_frame
   };
   std::vector<std::pair<double, Work_mesh::Halfedge_index>> diagonals;
   for (Work_mesh::Edge_index e : work.edges()) {
-    if (work.is_border(e)) continue;
     const auto h = work.halfedge(e), o = work.opposite(h);
+    if (is_feature(h)) continue;  // the quad would fold across the crease
     if (CGAL::degree(work.face(h), work) != 3 || CGAL::degree(work.face(o), work) != 3) continue;
     const auto a = work.source(h), b = work.target(h), c = work.target(work.next(h)), d = work.target(work.next(o));
     const double ab = length(a, b), cd = length(c, d);

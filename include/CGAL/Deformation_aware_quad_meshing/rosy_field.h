@@ -34,8 +34,18 @@ struct Cross_field_report {
 
 namespace internal {
 
-/// Directions of the (at most two) boundary edges at a vertex, zero if none.
+/// Unit directions, away from a vertex, of (at most two) boundary or crease
+/// edges at it; zero if none.
 using Boundary_tangents = std::array<Eigen::Vector3d, 2>;
+
+/// Whether two feature edges leaving a vertex in directions `away0`, `away1`
+/// make a corner: they turn by more than about 45 degrees (a straight line has
+/// away0 . away1 = -1; a cusp, nearly +1, is a corner too). The one rule of the
+/// fields (corners pinned) and of the extraction (corners kept as vertices).
+inline bool is_line_corner(const Eigen::Vector3d& away0, const Eigen::Vector3d& away1) {
+  return away0.squaredNorm() > 0. && away1.squaredNorm() > 0. &&
+         away0.dot(away1) > -0.7 * std::sqrt(away0.squaredNorm() * away1.squaredNorm());
+}
 
 /// Per-vertex geometry of the metric-aware 4-RoSy field of section 6.1: the
 /// vertex frame F, S = sqrt(g) and its inverse. A cross is stored by one
@@ -218,8 +228,11 @@ Hierarchy_level finest_level(const Domain& d, FaceMetricMap face_metric, FaceGui
         Eigen::Vector3d t = d.reference_points[b] - d.reference_points[a];
         if (t.squaredNorm() > 0.) t.normalize();
         for (std::uint32_t v : {a, b}) {
-          auto& slot = boundary_tangent[v][0].squaredNorm() == 0. ? boundary_tangent[v][0] : boundary_tangent[v][1];
-          if (slot.squaredNorm() == 0.) slot = t;
+          const Eigen::Vector3d away = v == a ? t : Eigen::Vector3d(-t);
+          Boundary_tangents& slots = boundary_tangent[v];
+          if (slots[0].squaredNorm() == 0.) slots[0] = away;
+          else if (slots[1].squaredNorm() == 0. || !is_line_corner(slots[0], slots[1])) slots[1] = away;
+          // (Where three or more lines meet, two that make a corner are kept.)
         }
       }
     }
