@@ -13,6 +13,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "peer_remesher.h"
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -48,27 +50,28 @@ double mean_over_poses(const DAQM::Quad_mesh_evaluation& e, const Measure& measu
   return s / double(e.poses.size());
 }
 
-/// A peer remesher run on pose 0 as a user would, its output evaluated through every pose.
-bool run_peer(const char* env, const std::string& args_before_out, const DAQM::Pose_set<>& poses, double faces,
-              const fs::path& work, Method_result& r, int threads) {
-  const char* binary = std::getenv(env);
-  if (!binary) return false;
-  const std::string in = (work / "peer_in.obj").string(), out = (work / (std::string(env) + ".obj")).string();
-  CGAL::IO::write_polygon_mesh(in, poses.reference_mesh(), CGAL::parameters::stream_precision(17));
-  const std::string cmd = std::string(binary) + " " + args_before_out + " " + in + " -o " + out + " -f " +
-                          std::to_string(long(faces)) + " > /dev/null 2>&1";
-  const auto t0 = Clock::now();
+/// A peer remesher run on pose 0 as a user would, its output located on pose 0
+/// by closest point and evaluated through every pose.
+bool run_peer(const daqm_bench::Peer_remesher& p, const DAQM::Pose_set<>& poses, double faces, const fs::path& work,
+              Method_result& r, int threads) {
   Mesh quad;
-  if (std::system(cmd.c_str()) != 0 || !CGAL::IO::read_polygon_mesh(out, quad)) {
-    std::fprintf(stderr, "%s failed on %s\n", env, in.c_str());
-    return false;
-  }
-  r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  r.name = env;
+  if (!daqm_bench::run_peer_remesher(p, poses.reference_mesh(), faces, 0.01, work, quad, r.seconds)) return false;
+  r.name = p.env;
   r.metric = "euclidean";
   r.combine = "pose 0 only";
-  r.evaluation = DAQM::evaluate_quad_mesh(poses.reference_mesh(), poses, quad,
-                                          DAQM::parameters::store_vertex_distances(true, DAQM::parameters::number_of_threads(threads)));
+  // Peers place vertices near, not on, the surface (QuadriFlow: up to 2 % of
+  // the diagonal on horse-gallop): they are snapped onto pose 0 within 5 %.
+  try {
+    r.evaluation = DAQM::evaluate_quad_mesh(
+        poses.reference_mesh(), poses, quad,
+        DAQM::parameters::store_vertex_distances(true, DAQM::parameters::number_of_threads(threads,
+        DAQM::parameters::maximum_embedding_distance(0.05))));
+  } catch (const DAQM::Input_error& e) {
+    std::fprintf(stderr, "%s: not evaluated: %s\n", p.name, e.what());
+    return false;
+  }
+  std::printf("%s: %zu faces, snapped onto pose 0 by at most %.4f of the diagonal, %.1f s\n", p.name,
+              r.evaluation.counts.faces, r.evaluation.embedding_distance / r.evaluation.bounding_box_diagonal, r.seconds);
   return true;
 }
 
@@ -155,9 +158,10 @@ void run_set(const Options& o, const std::string& set, std::ofstream& summary) {
       std::fflush(stdout);
       results.push_back(std::move(r));
     }
-  Method_result peer;
-  if (run_peer("INSTANT_MESHES", "", poses, o.faces, dir, peer, o.threads)) results.push_back(peer);
-  if (run_peer("QUADRIFLOW", "-i", poses, o.faces, dir, peer, o.threads)) results.push_back(peer);
+  for (const auto& p : daqm_bench::peer_remeshers) {
+    Method_result peer;
+    if (run_peer(p, poses, o.faces, dir, peer, o.threads)) results.push_back(std::move(peer));
+  }
 
   write_csv(dir / (set + ".csv"), results);
   for (int m = 0; m < 2; ++m) write_difference_maps(dir, set, poses, results[4 * m], results[4 * m + 2]);

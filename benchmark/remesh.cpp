@@ -1,7 +1,8 @@
 // Timed driver: the whole remesh per stage (metric, fields, extraction) on a
 // generated 200k-face mesh at 10 000 quads and on every set of ../shared/data
-// (skipped when absent), next to Instant Meshes when INSTANT_MESHES names its
-// binary. Prints a Markdown table; run by hand, timings are noisy.
+// (skipped when absent), next to Instant Meshes and QuadriFlow when
+// INSTANT_MESHES / QUADRIFLOW name their programs (peer_remesher.h). Prints a
+// Markdown table; run by hand, timings are noisy.
 #include <CGAL/deformation_aware_quad_meshing.h>
 
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
@@ -12,6 +13,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <string>
+
+#include "peer_remesher.h"
 
 namespace DAQM = CGAL::Deformation_aware_quad_meshing;
 using Mesh = DAQM::Pose_set<>::Mesh;
@@ -36,19 +40,16 @@ void row(const std::string& name, const DAQM::Pose_set<>& poses, double faces, c
   std::printf("| %s | %zu x %zu | %s | %.0f | %zu | %zu | %s | %.2f | %.2f | %.2f | %.2f |", name.c_str(),
               ref.number_of_faces(), poses.number_of_poses(), combine, faces, c.faces, c.irregular_vertices, valid ? "yes" : "NO",
               r.report.seconds_metric, r.report.seconds_fields, r.report.seconds_extraction, total);
-  if (const char* im = std::getenv("INSTANT_MESHES")) {
-    const std::string in = "/tmp/daqm_bench_in.obj", out = "/tmp/daqm_bench_im.obj";
-    CGAL::IO::write_polygon_mesh(in, ref, CGAL::parameters::stream_precision(17));
-    const std::string cmd = std::string(im) + " -o " + out + " -f " + std::to_string(long(faces)) + " " + in + " > /dev/null 2>&1";
-    const auto t1 = Clock::now();
-    const int status = std::system(cmd.c_str());
-    const double im_s = std::chrono::duration<double>(Clock::now() - t1).count();
-    Mesh imq;
-    if (status == 0 && CGAL::IO::read_polygon_mesh(out, imq)) {
-      const DAQM::Mesh_element_counts ci = DAQM::count_mesh_elements(imq);
-      std::printf(" IM %.2f s, %zu faces, %zu irregular, ratio %.2f |", im_s, ci.faces, ci.irregular_vertices, total / im_s);
+  for (const auto& p : daqm_bench::peer_remeshers) {
+    if (!daqm_bench::peer_available(p)) continue;
+    Mesh peer;
+    double peer_s = 0.;
+    if (daqm_bench::run_peer_remesher(p, ref, faces, 0.02, std::filesystem::temp_directory_path(), peer, peer_s)) {
+      const DAQM::Mesh_element_counts cp = DAQM::count_mesh_elements(peer);
+      std::printf(" %.2f s, %zu faces, %zu irregular; DAQM/peer time %.2f |", peer_s, cp.faces, cp.irregular_vertices,
+                  total / peer_s);
     } else {
-      std::printf(" IM failed |");
+      std::printf(" failed |");
     }
   }
   std::printf("\n");
@@ -58,9 +59,15 @@ void row(const std::string& name, const DAQM::Pose_set<>& poses, double faces, c
 } // namespace
 
 int main() {
+  std::string peer_columns, peer_rule;
+  for (const auto& p : daqm_bench::peer_remeshers)
+    if (daqm_bench::peer_available(p)) {
+      peer_columns += std::string(" ") + p.name + " |";
+      peer_rule += "---|";
+    }
   std::printf("| set | faces x poses | combine | target | quads | irregular | valid | metric s | fields s | extraction s | total s |%s\n",
-              std::getenv("INSTANT_MESHES") ? " Instant Meshes |" : "");
-  std::printf("|---|---|---|---:|---:|---:|---|---:|---:|---:|---:|%s\n", std::getenv("INSTANT_MESHES") ? "---|" : "");
+              peer_columns.c_str());
+  std::printf("|---|---|---|---:|---:|---:|---|---:|---:|---:|---:|%s\n", peer_rule.c_str());
   {
     // The generated case: the example arm, finer rings, two Loop subdivisions (213k faces), one pose.
     DAQM::Arm_example a;

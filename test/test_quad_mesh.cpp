@@ -148,6 +148,25 @@ TEST(QuadMesh, SameMeshForOneAndTwoThreads) {
   for (Vertex v : a.vertices()) EXPECT_EQ(a.point(v), b.point(v));
 }
 
+namespace {
+
+/// Share of faces with a corner angle under `degrees` (slivers along lines,
+/// folds): what the placement merges and flips of the extraction remove.
+double share_of_faces_with_an_angle_under(const Mesh& m, double degrees) {
+  std::size_t bad = 0;
+  for (Face f : m.faces()) {
+    std::vector<Eigen::Vector3d> p;
+    for (Vertex v : CGAL::vertices_around_face(m.halfedge(f), m)) p.push_back(eig(m.point(v)));
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const Eigen::Vector3d a = p[(k + p.size() - 1) % p.size()] - p[k], b = p[(k + 1) % p.size()] - p[k];
+      if (std::atan2(a.cross(b).norm(), a.dot(b)) < degrees * 3.14159265358979323846 / 180.) { ++bad; break; }
+    }
+  }
+  return double(bad) / double(m.number_of_faces());
+}
+
+} // namespace
+
 TEST(QuadMesh, SharedPoseSetsGiveValidQuadMeshesInEveryPose) {
   const std::string dir = shared_data_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
@@ -170,6 +189,9 @@ TEST(QuadMesh, SharedPoseSetsGiveValidQuadMeshesInEveryPose) {
       EXPECT_EQ(t.euler_characteristic, input.euler_characteristic) << what;
       EXPECT_NEAR(double(t.faces), 3000., 150.) << what;
       EXPECT_EQ(t.non_manifold_vertices, 0u) << what;
+      // Measured 0.2-6 % at 3000 faces; 8-15 % (cat, lion, horse) before flat triangles were
+      // flipped and clusters brought together by placement merged.
+      EXPECT_LT(share_of_faces_with_an_angle_under(quad, 10.), 0.08) << what;
       // Every pose: same connectivity, vertices on that pose's surface.
       for (std::size_t i = 0; i < poses.number_of_poses(); ++i) {
         Mesh pose_mesh = ref;
