@@ -287,15 +287,12 @@ Work_mesh extract_quad_dominant(const Domain& d, const std::vector<Lattice_frame
   }
 
   // Boundaries and creases are chains of edges of the clustering: flips and
-  // joins leave these edges alone.
+  // joins (which do not change the clusters) leave these edges alone.
   std::set<std::pair<std::uint32_t, std::uint32_t>> feature_edges;
-  auto collect_feature_edges = [&] {
-    feature_edges.clear();
-    for (std::size_t f = 0; f < d.number_of_faces(); ++f)
-      for (int k = 0; k < 3; ++k)
-        if (d.is_feature_edge(f, k))
-          feature_edges.insert(std::minmax(find(d.triangles[f][k]), find(d.triangles[f][(k + 1) % 3])));
-  };
+  for (std::size_t f = 0; f < d.number_of_faces(); ++f)
+    for (int k = 0; k < 3; ++k)
+      if (d.is_feature_edge(f, k))
+        feature_edges.insert(std::minmax(find(d.triangles[f][k]), find(d.triangles[f][(k + 1) % 3])));
   auto is_feature = [&](Work_mesh::Halfedge_index h) {
     return work.is_border(CGAL::edge(h, work)) ||
            feature_edges.count(std::minmax(std::uint32_t(work.source(h)), std::uint32_t(work.target(h)))) > 0;
@@ -305,7 +302,6 @@ Work_mesh extract_quad_dominant(const Domain& d, const std::vector<Lattice_frame
   // is on the line itself, members of one cluster interleave along it; the
   // triangle stays.)
   for (int pass = 0; pass < 4; ++pass) {
-    collect_feature_edges();
     std::size_t changes = 0;
     for (Work_mesh::Face_index f : work.faces()) {
       if (CGAL::degree(f, work) != 3) continue;
@@ -326,7 +322,6 @@ Work_mesh extract_quad_dominant(const Domain& d, const std::vector<Lattice_frame
     }
     if (changes == 0) break;
   }
-  collect_feature_edges();
 
   // Join triangle pairs into quads where they make a lattice cell: both
   // diagonals of the quad about sqrt(2) lattice units, its sides shorter; the
