@@ -118,8 +118,12 @@ Work_mesh extract_quad_dominant(const Domain& d, const std::vector<Lattice_frame
     return x;
   };
   std::vector<Eigen::Vector3d> lattice_point = q;
+  // Length in lattice units, in vertex a's lattice, from `from` (in a's plane) to `to`.
+  auto lattice_units = [&](std::uint32_t a, const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+    return frames[a].coordinates(frames[a].project(to) - from).norm();
+  };
   auto lattice_length = [&](std::uint32_t a, std::uint32_t b) {
-    return frames[a].coordinates(frames[a].project(lattice_point[b]) - lattice_point[a]).norm();
+    return lattice_units(a, lattice_point[a], lattice_point[b]);
   };
   auto try_collapse = [&](Work_mesh::Edge_index e) -> std::int64_t {
     if (!CGAL::Euler::does_satisfy_link_condition(e, work)) return -1;
@@ -257,7 +261,7 @@ Work_mesh extract_quad_dominant(const Domain& d, const std::vector<Lattice_frame
     const Eigen::Vector3d pa(work.point(a).x(), work.point(a).y(), work.point(a).z());
     const Eigen::Vector3d pb(work.point(b).x(), work.point(b).y(), work.point(b).z());
     const std::uint32_t ia = std::uint32_t(a);
-    return frames[ia].coordinates(frames[ia].project(pb) - frames[ia].project(pa)).norm();
+    return lattice_units(ia, frames[ia].project(pa), pb);
   };
   // Collapses e; the survivor takes vertex `keep`'s point, lattice point and rank.
   auto merge_into = [&](Work_mesh::Edge_index e, std::uint32_t keep) {
@@ -265,12 +269,11 @@ Work_mesh extract_quad_dominant(const Domain& d, const std::vector<Lattice_frame
     const Eigen::Vector3d lattice = lattice_point[keep];
     const int keep_rank = rank[keep];
     const std::int64_t s = try_collapse(e);
-    if (s < 0) { ++report.refused_collapses; return false; }
+    if (s < 0) { ++report.refused_collapses; return; }
     work.point(Work_mesh::Vertex_index(std::uint32_t(s))) = point;
     lattice_point[std::size_t(s)] = lattice;
     rank[std::size_t(s)] = keep_rank;
     ++report.collapsed_edges;
-    return true;
   };
   std::vector<std::pair<double, Work_mesh::Edge_index>> placed_short;
   for (Work_mesh::Edge_index e : work.edges()) {
@@ -302,7 +305,7 @@ Work_mesh extract_quad_dominant(const Domain& d, const std::vector<Lattice_frame
   // is on the line itself, members of one cluster interleave along it; the
   // triangle stays.)
   for (int pass = 0; pass < 4; ++pass) {
-    std::size_t changes = 0;
+    std::size_t flips = 0;
     for (Work_mesh::Face_index f : work.faces()) {
       if (CGAL::degree(f, work) != 3) continue;
       for (auto h : CGAL::halfedges_around_face(work.halfedge(f), work)) {
@@ -315,12 +318,12 @@ Work_mesh extract_quad_dominant(const Domain& d, const std::vector<Lattice_frame
         const auto x = work.target(work.next(o));
         if (!is_feature(h) && CGAL::degree(work.face(o), work) == 3 && x != m && !CGAL::halfedge(m, x, work).second) {
           CGAL::Euler::flip_edge(h, work);
-          ++changes;
+          ++flips;
         }
         break;
       }
     }
-    if (changes == 0) break;
+    if (flips == 0) break;
   }
 
   // Join triangle pairs into quads where they make a lattice cell: both
