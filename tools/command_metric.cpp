@@ -22,7 +22,7 @@ struct Metric_options {
   std::vector<std::string> poses;
   std::string metric = "euclidean", combine = "max", guidance = "curvature";
   std::string out, report;
-  double uniform_scale = 1., regularization = 1., blend = 0.5, salient = 0.;
+  double uniform_scale = 1., regularization = 1., blend = 0.5, salient = 0.5;
   bool conservative = false, quiet = false, stream = false;
   int threads = 0;
 };
@@ -52,11 +52,12 @@ void run_metric(const Metric_options& o, PoseRange& poses, Clock::time_point t0)
   auto guidance_map = mesh.add_property_map<Mesh::Face_index, DAQM::Guidance_direction>("f:daqm_guidance").first;
 
   const DAQM::Any_pose_metric metric(o.metric, o.uniform_scale, o.regularization);
-  const DAQM::Any_guidance guidance(o.guidance, o.salient);
+  const DAQM::Any_guidance guidance(o.guidance);
   DAQM::Any_combiner combiner(o.combine, o.conservative, o.blend);
   Progress_line progress(!o.quiet);
   const auto np = DAQM::parameters::number_of_threads(
-      o.threads, DAQM::parameters::progress_callback(DAQM::Progress_callback(std::ref(progress))));
+      o.threads, DAQM::parameters::progress_callback(DAQM::Progress_callback(std::ref(progress)),
+                 DAQM::parameters::guidance_salient_threshold(o.salient)));
 
   DAQM::Reference_combiner reference;
   DAQM::compute_deformation_metric(mesh, poses, metric, reference, DAQM::No_guidance(), metric_map, guidance_map, np);
@@ -146,7 +147,7 @@ void add_metric_command(CLI::App& app) {
   cmd->add_option("--regularization", o->regularization, "epsilon of the curvature metrics, relative to the mesh scale")->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--uniform-scale", o->uniform_scale, "s of the uniform metric s*I")->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--blend", o->blend, "Weight of the maximum in the blend combiner")->capture_default_str()->check(CLI::Range(0., 1.));
-  cmd->add_option("--salient-threshold", o->salient, "Binary salient curvature filter threshold (0: continuous weights)")->capture_default_str();
+  cmd->add_option("--salient-threshold", o->salient, "Saliency (curvature or stretch anisotropy, 0..1) above which guidance counts")->capture_default_str();
   cmd->add_option("--out", o->out, "Field file (PLY) with per-face g_xx..g_zz and d_x d_y d_z d_w");
   cmd->add_option("--report", o->report, "JSON report");
   cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")->capture_default_str()->check(CLI::NonNegativeNumber);

@@ -1,9 +1,7 @@
 // daqm remesh: poses in, one quad mesh with static connectivity out, in every pose.
 #include "commands.h"
 #include "evaluation_report.h"
-
-#include <CGAL/Deformation_aware_quad_meshing/quadrangulate_poses.h>
-#include <CGAL/Deformation_aware_quad_meshing/runtime_selection.h>
+#include "pipeline.h"
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
@@ -40,17 +38,7 @@ void run_remesh(const Remesh_options& o) {
 
   Progress_line progress(!o.quiet);
   Mesh quad;
-  const auto result = DAQM::quadrangulate_poses(
-      ref, poses, quad,
-      DAQM::parameters::pose_metric(DAQM::Any_pose_metric(o.metric),
-      DAQM::parameters::extremal_combiner(DAQM::Any_combiner(o.combine),
-      DAQM::parameters::orientation_guidance(DAQM::Any_guidance(o.guidance),
-      DAQM::parameters::number_of_output_faces(o.faces,
-      DAQM::parameters::quad_dominant(o.quad_dominant,
-      DAQM::parameters::crease_angle(o.crease,
-      DAQM::parameters::number_of_threads(o.threads,
-      DAQM::parameters::progress_callback(DAQM::Progress_callback(std::ref(progress)),
-      CGAL::parameters::random_seed(o.seed).number_of_iterations(o.iterations))))))))));
+  const auto result = run_pipeline(o, ref, poses, quad, o.quad_dominant, false, progress);
   progress.finish();
   const DAQM::Quadrangulation_report& r = result.report;
 
@@ -85,8 +73,19 @@ void run_remesh(const Remesh_options& o) {
                    {"lattice_scale", r.position_field.lattice_scale}, {"sizing_attempts", r.sizing_attempts},
                    {"cross_singularities", r.cross_field.singularities.size()},
                    {"position_singularities", r.position_field.singular_faces.size()}};
-    j["extraction"] = {{"quads", r.extraction.quads}, {"triangles", r.extraction.triangles},
-                       {"other_faces", r.extraction.other_faces}, {"refused_collapses", r.extraction.refused_collapses}};
+    const auto& ip = r.integer_parametrization;
+    j["integer_parametrization"] = {{"position_singularities_before", ip.position_singularities_before},
+                                    {"position_singularities_after", ip.position_singularities_after},
+                                    {"cross_singular_faces", ip.cross_singular_faces}, {"cut_edges", ip.combed_rotations},
+                                    {"unit_moves", ip.unit_moves}, {"edge_changes", ip.edge_changes},
+                                    {"unresolved_units", ip.unresolved_units}, {"vertex_moves", ip.vertex_moves}, {"long_edges_before", ip.long_edges_before},
+                                    {"long_edges", ip.long_edges}, {"flipped_faces_before", ip.flipped_faces_before},
+                                    {"flipped_faces", ip.flipped_faces}};
+    const auto& x = r.extraction;
+    j["extraction"] = {{"quads", x.quads}, {"triangles", x.triangles}, {"other_faces", x.other_faces},
+                       {"collapsed_edges", x.collapsed_edges}, {"refused_collapses", x.refused_collapses},
+                       {"cell_joins", x.cell_joins}, {"other_joins", x.other_joins}, {"mended_strips", x.mended_strips},
+                       {"mended_at_boundary", x.mended_at_boundary}, {"unmended_triangles", x.unmended_triangles}};
     j["timings_s"] = {{"load", load_s}, {"metric", r.seconds_metric}, {"fields", r.seconds_fields},
                       {"extraction", r.seconds_extraction}, {"total", total_s}};
     if (o.evaluate) {
@@ -117,7 +116,7 @@ void add_remesh_command(CLI::App& app) {
   auto o = std::make_shared<Remesh_options>();
   auto* cmd = app.add_subcommand("remesh", "One quad mesh with static connectivity for every pose (the whole pipeline)");
   add_pipeline_options(cmd, *o);
-  cmd->add_flag("--quad-dominant", o->quad_dominant, "Keep the quad-dominant mesh (no midpoint subdivision)");
+  cmd->add_flag("--quad-dominant", o->quad_dominant, "Keep the triangles left by the extraction (no local mending into quads)");
   cmd->add_option("--out", o->out, "Quad mesh on pose 0 (OBJ, PLY, OFF)");
   cmd->add_option("--poses-out", o->poses_out, "Folder for the quad mesh in every pose (0000.obj, ...)");
   cmd->add_option("--report", o->report, "JSON report");

@@ -21,7 +21,7 @@ void add_evaluate_command(CLI::App& app);
 struct Pipeline_options {
   std::vector<std::string> poses;
   std::string metric = "euclidean", combine = "max", guidance = "curvature";
-  double faces = 1000., crease = 0.;
+  double faces = 1000., crease = 0., salient = 0.5, guidance_weight = 1.;
   int threads = 0, iterations = 20;
   unsigned seed = 0;
   bool quiet = false;
@@ -33,6 +33,10 @@ inline void add_pipeline_options(CLI::App* cmd, Pipeline_options& o) {
   cmd->add_option("--metric", o.metric, "Pose metric")->capture_default_str()->check(CLI::IsMember({"euclidean", "uniform", "shape", "shape-squared"}));
   cmd->add_option("--combine", o.combine, "Combiner of the pose metrics")->capture_default_str()->check(CLI::IsMember({"reference", "average", "max", "exact-max"}));
   cmd->add_option("--guidance", o.guidance, "Orientation guidance")->capture_default_str()->check(CLI::IsMember({"curvature", "stretch", "none"}));
+  cmd->add_option("--salient-threshold", o.salient, "Saliency (curvature or stretch anisotropy, 0..1) above which guidance counts")
+      ->capture_default_str()->check(CLI::Range(0., 1.));
+  cmd->add_option("--guidance-weight", o.guidance_weight, "Weight of the guidance in the cross field, relative to smoothness")
+      ->capture_default_str()->check(CLI::Range(0., 1e6));
   cmd->add_option("--crease", o.crease, "Dihedral angle (degrees) above which an edge is a crease the quads follow (0 = none)")
       ->capture_default_str()->check(CLI::Range(0., 180.));
   cmd->add_option("--iterations", o.iterations, "Smoothing sweeps per hierarchy level")->capture_default_str()->check(CLI::Range(1, 10000));

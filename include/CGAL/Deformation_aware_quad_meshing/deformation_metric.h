@@ -88,7 +88,11 @@ std::size_t fill_missing_metrics(const Domain& d, std::vector<Eigen::Matrix3d>& 
 /// Named parameters: `vertex_point_map` (pose 0; default the mesh's points),
 /// `number_of_threads` (0 = all), `jet_fitting_rings` (2), `progress_callback`,
 /// `pullback_cache_bytes` (256 MiB: multi-pass combiners replay the pulled-back
-/// metrics of the first pass when faces x poses x 24 bytes fit, else re-stream).
+/// metrics of the first pass when faces x poses x 24 bytes fit, else re-stream),
+/// `guidance_salient_threshold` (0.5): a pose's guidance direction counts only
+/// where its saliency (the length `guidance` returns, in [0, 1)) exceeds it, and
+/// then with weight 1; the face weight is the length of the 4-RoSy mean over all
+/// poses, in [0, 1] (poses that disagree or are not salient lower it).
 template <typename TriangleMesh, typename PoseRange, typename PoseMetric, typename Combiner, typename Guidance,
           typename FaceMetricMap, typename FaceGuidanceMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -104,6 +108,7 @@ Deformation_metric_report compute_deformation_metric(const TriangleMesh& mesh, c
   const int rings = internal::choose(np, internal_np::jet_fitting_rings_t{}, 2);
   const Progress_callback progress = internal::choose(np, internal_np::progress_callback_t{}, Progress_callback());
   const double cache_bytes = internal::choose(np, internal_np::pullback_cache_bytes_t{}, double(256u << 20));
+  const double salient = internal::choose(np, internal_np::guidance_salient_threshold_t{}, 0.5);
 
   using Domain = internal::Triangle_domain<TriangleMesh>;
   const Domain domain(mesh, vpm);
@@ -182,7 +187,10 @@ Deformation_metric_report compute_deformation_metric(const TriangleMesh& mesh, c
             if (need_curvature) data.shape_operator = internal::face_shape_operator(curvatures, domain.triangles[f], data.frame);
             g = pullback(metric(data), data.jacobian);
             if constexpr (!no_guidance)
-              if (guide) rosy.add(f, data.jacobian.inverse() * guidance(data));
+              if (guide) {
+                const Eigen::Vector2d d = guidance(data), back = data.jacobian.inverse() * d;
+                rosy.add(f, d.norm() > salient && back.norm() > 0. ? Eigen::Vector2d(back.normalized()) : Eigen::Vector2d::Zero());
+              }
           }
           if (combine) combiner.add(f, i, g);
           if (row) row[f] = g;

@@ -28,29 +28,31 @@ struct No_guidance {
   Eigen::Vector2d operator()(const Face_pose_data&) const { return Eigen::Vector2d::Zero(); }
 };
 
-/// Minimum-curvature direction (the eigenvector of S of smaller |kappa|).
-/// Weight: the anisotropic curvedness (|kappa|_max - |kappa|_min) times the mesh
-/// scale, which vanishes at umbilics where no direction is preferred; with a
-/// positive `salient_threshold` it becomes the binary salient filter
-/// (1 where that quantity exceeds the threshold, 0 elsewhere).
+/// Minimum-curvature direction (the eigenvector of |S| of smaller eigenvalue).
+/// Length: its saliency in [0, 1), the curvature anisotropy
+/// (|kappa|_max - |kappa|_min) / (|kappa|_max + |kappa|_min + 1 / (c L)), L the
+/// mesh scale and c = `flat_scale`: 0 at umbilics and where the surface is
+/// flat at the scale of the mesh (whose curvature directions are noise),
+/// near 1 on cylinders of radius well below c L. Scale-free and bounded, so a
+/// threshold (`guidance_salient_threshold`) means the same on every mesh.
 struct Curvature_guidance {
   static constexpr bool requires_curvature = true;
   static constexpr bool is_none = false;
-  double salient_threshold = 0.;
-  explicit Curvature_guidance(double threshold = 0.) : salient_threshold(threshold) {}
+  double flat_scale = 0.05;
+  explicit Curvature_guidance(double flat_scale_ = 0.05) : flat_scale(flat_scale_) {}
   Eigen::Vector2d operator()(const Face_pose_data& d) const {
     const Tangent_tensor a = d.shape_operator.absolute();
     double lmin, lmax;
     a.eigenvalues(lmin, lmax);
     const Eigen::Vector2d major = a.major_eigenvector(), minor(-major.y(), major.x());
-    double w = (lmax - lmin) * d.mesh_scale;
-    if (salient_threshold > 0.) w = w > salient_threshold ? 1. : 0.;
-    return w * minor;
+    const double saliency = (lmax - lmin) / (lmax + lmin + 1. / (flat_scale * d.mesh_scale));
+    return (std::isfinite(saliency) ? std::max(saliency, 0.) : 0.) * minor;
   }
 };
 
-/// Principal stretch direction (Marcias et al. 2013): (sigma_0/sigma_1 - 1) s_0
-/// from the SVD of J_0i, s_0 the pose-side singular vector of sigma_0 >= sigma_1.
+/// Principal stretch direction (Marcias et al. 2013): s_0 from the SVD of J_0i,
+/// the pose-side singular vector of sigma_0 >= sigma_1. Length: its saliency,
+/// the stretch anisotropy (sigma_0 - sigma_1) / (sigma_0 + sigma_1) in [0, 1).
 struct Stretch_guidance {
   static constexpr bool requires_curvature = false;
   static constexpr bool is_none = false;
@@ -58,7 +60,7 @@ struct Stretch_guidance {
     Eigen::JacobiSVD<Eigen::Matrix2d> svd(d.jacobian, Eigen::ComputeFullU);
     const Eigen::Vector2d s = svd.singularValues();
     if (!(s[1] > 0.)) return Eigen::Vector2d::Zero();
-    return (s[0] / s[1] - 1.) * svd.matrixU().col(0);
+    return ((s[0] - s[1]) / (s[0] + s[1])) * svd.matrixU().col(0);
   }
 };
 

@@ -39,6 +39,7 @@ DAQM_PARAMETER_TAG(hausdorff_error_bound)
 DAQM_PARAMETER_TAG(maximum_embedding_distance)
 DAQM_PARAMETER_TAG(store_vertex_distances)
 DAQM_PARAMETER_TAG(crease_angle)
+DAQM_PARAMETER_TAG(store_fields)
 #undef DAQM_PARAMETER_TAG
 } // namespace internal_np
 
@@ -68,7 +69,7 @@ DAQM_PARAMETER_FUNCTION(blend_factor)
 DAQM_PARAMETER_FUNCTION(max_verification_passes)
 /// A `Progress_callback`.
 DAQM_PARAMETER_FUNCTION(progress_callback)
-/// Anisotropy threshold of the binary salient curvature filter; <= 0: continuous weights (default 0).
+/// Saliency (in [0, 1)) above which a pose's guidance direction counts (default 0.5).
 DAQM_PARAMETER_FUNCTION(guidance_salient_threshold)
 /// Memory budget (bytes, double) for replaying pulled-back metrics across passes (default 256 MiB; 0 = always re-stream).
 DAQM_PARAMETER_FUNCTION(pullback_cache_bytes)
@@ -97,6 +98,8 @@ DAQM_PARAMETER_FUNCTION(store_vertex_distances)
 /// Dihedral angle in degrees (between face normals) above which an edge of the reference is a
 /// crease: the fields align to it and the quad mesh keeps it, like a boundary (default 0: none).
 DAQM_PARAMETER_FUNCTION(crease_angle)
+/// `quadrangulate_poses()` keeps the refined reference and its fields in the result (default false).
+DAQM_PARAMETER_FUNCTION(store_fields)
 #undef DAQM_PARAMETER_FUNCTION
 } // namespace parameters
 

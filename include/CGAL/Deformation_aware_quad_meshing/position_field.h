@@ -2,7 +2,7 @@
 #ifndef CGAL_DEFORMATION_AWARE_QUAD_MESHING_POSITION_FIELD_H
 #define CGAL_DEFORMATION_AWARE_QUAD_MESHING_POSITION_FIELD_H
 
-#include <CGAL/Deformation_aware_quad_meshing/rosy_field.h>
+#include <CGAL/Deformation_aware_quad_meshing/internal/integer_lattice.h>
 
 #include <numeric>
 
@@ -19,51 +19,6 @@ struct Position_field_report {
 };
 
 namespace internal {
-
-/// The local lattice of vertex i: q + h (a o + b R_g(o, 1)), a, b integers,
-/// spanned by the g-cross (section 6.1: T_g is an oblique lattice in world space).
-struct Lattice_frame {
-  Eigen::Vector3d origin, normal;
-  Eigen::Matrix<double, 3, 2> basis;      // h o, h o_perp (world)
-  Eigen::Matrix<double, 2, 3> inverse;    // lattice coordinates of a tangent vector
-
-  Lattice_frame(const Eigen::Vector3d& p, const Eigen::Vector3d& n, const Eigen::Vector3d& o,
-                const Eigen::Vector3d& o_perp, double h) : origin(p), normal(n) {
-    basis << h * o, h * o_perp;
-    const Tangent_frame f = vertex_tangent_frame(n);
-    Eigen::Matrix2d local;
-    local << f.local(Eigen::Vector3d(basis.col(0))), f.local(Eigen::Vector3d(basis.col(1)));
-    inverse = local.inverse() * f.basis().transpose();
-  }
-  Eigen::Vector3d project(const Eigen::Vector3d& x) const { return x - normal.dot(x - origin) * normal; }
-  /// Integer lattice translation taking `from` closest to `to`. In lattice
-  /// coordinates the g-orthonormal lattice is square, so rounding them is the
-  /// nearest point in the metric norm.
-  Eigen::Vector3d translation(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
-    const Eigen::Vector2d c = inverse * (to - from);
-    return basis * Eigen::Vector2d(std::round(c.x()), std::round(c.y()));
-  }
-  Eigen::Vector2d coordinates(const Eigen::Vector3d& d) const { return inverse * d; }
-  /// Integer lattice offset from this vertex's lattice point q to another
-  /// lattice point seen in this plane.
-  Eigen::Vector2i offset(const Eigen::Vector3d& q, const Eigen::Vector3d& other) const {
-    const Eigen::Vector2d c = inverse * (project(other) - q);
-    return {int(std::lround(c.x())), int(std::lround(c.y()))};
-  }
-};
-
-/// Whether the boundary tangents at a vertex make a corner (the position is then pinned).
-inline bool is_corner(const Boundary_tangents& t) { return is_line_corner(t[0], t[1]); }
-
-/// Lattice frames of a level: the local lattice of every vertex.
-inline std::vector<Lattice_frame> lattice_frames(const Hierarchy_level& l, const std::vector<Eigen::Vector3d>& cross,
-                                                 double h) {
-  std::vector<Lattice_frame> frames;
-  frames.reserve(l.size());
-  for (std::size_t i = 0; i < l.size(); ++i)
-    frames.emplace_back(l.position[i], l.normal[i], cross[i], quarter_turn(rosy_vertex(l.normal[i], l.metric[i]), cross[i]), h);
-  return frames;
-}
 
 class Position_solver {
 public:
@@ -161,6 +116,7 @@ private:
 
 /// The position field on the finest level for the fine cross field and lattice
 /// scale h (coarse levels take a fine child's cross, projected and g-normalised).
+/// `singular_faces` is left empty: see `with_position_singularities()`.
 template <typename TriangleMesh>
 Position_field_report solve_position_field(const Field_problem<TriangleMesh>& p, const std::vector<Eigen::Vector3d>& fine_cross,
                                            double h, int iterations, int threads, bool align_boundary,
@@ -187,16 +143,18 @@ Position_field_report solve_position_field(const Field_problem<TriangleMesh>& p,
         [&](std::size_t k, Position_solver& solver) { if (k == 0) position = solver.state; },
         [](std::size_t, Position_solver&) {});
   });
-  const std::vector<Lattice_frame> frames = lattice_frames(levels[0], fine_cross, h);
-  for (std::size_t f = 0; f < p.domain.number_of_faces(); ++f) {
-    const auto& t = p.domain.triangles[f];
-    const Lattice_frame& fr = frames[t[0]];
-    // The three edge offsets, each rounded on its own in vertex t[0]'s lattice, must close up.
-    const Eigen::Vector2d c12 = fr.coordinates(fr.project(position[t[2]]) - fr.project(position[t[1]]));
-    const Eigen::Vector2i r12(int(std::lround(c12.x())), int(std::lround(c12.y())));
-    if (fr.offset(position[t[0]], position[t[1]]) + r12 != fr.offset(position[t[0]], position[t[2]]))
-      report.singular_faces.push_back(f);
-  }
+  return report;
+}
+
+/// Fills `singular_faces` of a position-field report: faces around which the
+/// rounded lattice offsets (in one combed frame) do not sum to zero.
+template <typename TriangleMesh>
+Position_field_report with_position_singularities(Position_field_report report, const Field_problem<TriangleMesh>& p,
+                                                  const std::vector<Eigen::Vector3d>& cross,
+                                                  const std::vector<Eigen::Vector3d>& position) {
+  Integer_parametrization_report unused;
+  report.singular_faces =
+      position_singular_faces(p.domain, build_integer_lattice(p.domain, p.levels[0], cross, position, report.lattice_scale, unused));
   return report;
 }
 
@@ -228,8 +186,9 @@ Position_field_report compute_position_field(const TriangleMesh& mesh, FaceMetri
   for (std::size_t v = 0; v < problem.domain.number_of_vertices(); ++v)
     cross.push_back(get(vertex_cross_map, problem.domain.vertices[v]));
   const double h = std::sqrt(internal::g_area(problem.domain, face_metric_map) / number_of_faces);
-  const Position_field_report report =
-      internal::solve_position_field(problem, cross, h, o.iterations, o.threads, o.align_boundary, position);
+  const Position_field_report report = internal::with_position_singularities(
+      internal::solve_position_field(problem, cross, h, o.iterations, o.threads, o.align_boundary, position), problem,
+      cross, position);
   for (std::size_t v = 0; v < problem.domain.number_of_vertices(); ++v) put(vertex_position_map, problem.domain.vertices[v], position[v]);
   return report;
 }
@@ -251,8 +210,9 @@ compute_fields(const TriangleMesh& mesh, FaceMetricMap face_metric_map, FaceGuid
   std::vector<Eigen::Vector3d> cross, position;
   const Cross_field_report cross_report = internal::solve_cross_field(problem, o, cross);
   const double h = std::sqrt(internal::g_area(problem.domain, face_metric_map) / number_of_faces);
-  const Position_field_report position_report =
-      internal::solve_position_field(problem, cross, h, o.iterations, o.threads, o.align_boundary, position);
+  const Position_field_report position_report = internal::with_position_singularities(
+      internal::solve_position_field(problem, cross, h, o.iterations, o.threads, o.align_boundary, position), problem,
+      cross, position);
   for (std::size_t v = 0; v < problem.domain.number_of_vertices(); ++v) {
     put(vertex_cross_map, problem.domain.vertices[v], cross[v]);
     put(vertex_position_map, problem.domain.vertices[v], position[v]);

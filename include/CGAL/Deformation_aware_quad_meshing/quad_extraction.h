@@ -2,7 +2,7 @@
 #ifndef CGAL_DEFORMATION_AWARE_QUAD_MESHING_QUAD_EXTRACTION_H
 #define CGAL_DEFORMATION_AWARE_QUAD_MESHING_QUAD_EXTRACTION_H
 
-#include <CGAL/Deformation_aware_quad_meshing/position_field.h>
+#include <CGAL/Deformation_aware_quad_meshing/integer_parametrization.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -12,20 +12,25 @@
 #include <CGAL/property_map.h>
 
 #include <map>
-#include <set>
 #include <numeric>
+#include <queue>
 
 namespace CGAL {
 namespace Deformation_aware_quad_meshing {
 
 /// \ingroup PkgDAQMRef
-/// What `extract_quad_dominant_mesh()` produced.
+/// What the extraction produced.
 struct Extraction_report {
   std::size_t vertices = 0, quads = 0, triangles = 0, other_faces = 0;
   std::size_t collapsed_edges = 0;
   /// Collapses refused because they would change the topology (link
   /// condition): the two lattice vertices stay apart, the mesh stays valid.
   std::size_t refused_collapses = 0;
+  std::size_t cell_joins = 0;        ///< triangle pairs joined across a lattice diagonal
+  std::size_t other_joins = 0;       ///< adjacent leftover triangles joined across another edge
+  std::size_t mended_strips = 0;     ///< quad strips split to turn two leftover triangles into quads
+  std::size_t mended_at_boundary = 0;  ///< strips ending on a boundary (the boundary edge split)
+  std::size_t unmended_triangles = 0;  ///< triangles no strip could pair (left as triangles)
 };
 
 namespace internal {
@@ -34,6 +39,7 @@ using Work_kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Work_mesh = CGAL::Surface_mesh<Work_kernel::Point_3>;
 
 inline Work_kernel::Point_3 to_point(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
+inline Eigen::Vector3d to_vector(const Work_kernel::Point_3& p) { return {p.x(), p.y(), p.z()}; }
 
 /// The triangles as a Surface_mesh (vertex i = point i); `describe(f)` names
 /// triangle f in the error thrown when it would make the mesh non-manifold.
@@ -51,163 +57,129 @@ Work_mesh make_work_mesh(const std::vector<Eigen::Vector3d>& points,
   return m;
 }
 
-/// Cuts every face of more than four sides along its shortest diagonal until
-/// none is left. Such faces are strips along a seam of the position field
-/// where clusters did not close into cells; they can run the length of a
-/// tube, and midpoint subdivision would join their centroid, far from the
-/// surface, to every side. Diagonals between vertices already joined by an
-/// edge, or between two visits of one vertex, are never taken.
-inline void split_large_faces(Work_mesh& work) {
-  std::vector<Work_mesh::Face_index> pending;
-  for (Work_mesh::Face_index f : work.faces())
-    if (CGAL::degree(f, work) > 4) pending.push_back(f);
-  std::vector<Work_mesh::Halfedge_index> ring;
-  while (!pending.empty()) {
-    const Work_mesh::Face_index f = pending.back();
-    pending.pop_back();
-    ring.clear();
-    for (auto h : CGAL::halfedges_around_face(work.halfedge(f), work)) ring.push_back(h);
-    const std::size_t n = ring.size();
-    if (n <= 4) continue;
-    double best = std::numeric_limits<double>::infinity();
-    std::size_t bi = 0, bj = 0;
-    for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t j = i + 2; j < n; ++j) {
-        if (i == 0 && j == n - 1) continue;  // neighbours around the face
-        const auto a = work.target(ring[i]), b = work.target(ring[j]);
-        if (a == b || CGAL::halfedge(a, b, work).second) continue;
-        const double l = CGAL::squared_distance(work.point(a), work.point(b));
-        if (l < best) { best = l; bi = i; bj = j; }
-      }
-    if (!std::isfinite(best)) continue;  // no diagonal can be drawn: keep the face
-    const auto h = CGAL::Euler::split_face(ring[bi], ring[bj], work);
-    for (auto g : {h, work.opposite(h)})
-      if (CGAL::degree(work.face(g), work) > 4) pending.push_back(work.face(g));
-  }
+/// Lattice class of an edge by its integer offset (invariant under the quarter
+/// turns of the matching): the same lattice point, a lattice edge, a cell
+/// diagonal, or longer.
+enum class Lattice_edge : char { same_point, unit, diagonal, longer };
+
+inline Lattice_edge lattice_edge_class(const Eigen::Vector2i& t) {
+  const int ax = std::abs(t.x()), ay = std::abs(t.y());
+  if (ax == 0 && ay == 0) return Lattice_edge::same_point;
+  if (ax + ay == 1) return Lattice_edge::unit;
+  if (ax == 1 && ay == 1) return Lattice_edge::diagonal;
+  return Lattice_edge::longer;
 }
 
-/// The extraction of section 6 as topology-preserving clustering: every
-/// reference edge whose endpoints round to the same lattice point (offset 0)
-/// is collapsed, in a fixed order, unless the collapse fails the link
-/// condition, so the result is a triangle mesh homeomorphic to the input whose
-/// vertices are lattice points; pairs of triangles forming a lattice cell
-/// are then joined into quads. Unlike tracing faces in the
-/// lattice graph (Instant Meshes) this cannot leave holes or non-manifold edges.
+/// The extraction of section 6 from an integer-consistent lattice, one member
+/// per step (in the manner of CGAL's isotropic remeshing): the reference
+/// triangles, every edge classified by its integer offset, are clustered by
+/// collapsing the same-point edges under the link condition (so the topology
+/// cannot change), the clusters are placed on the surface, the two half cells
+/// on either side of each cell diagonal are joined into a quad, and the few
+/// triangles left (near singularities and refused collapses) are mended
+/// locally: two triangles at the ends of a quad strip become quads when the
+/// strip is split along its length; a strip may end on a boundary instead.
 template <typename Domain>
-Work_mesh extract_quad_dominant(const Domain& d, const std::vector<Lattice_frame>& frames,
-                                const std::vector<Eigen::Vector3d>& q, Extraction_report& report) {
-  const std::size_t nv = d.number_of_vertices();
-  Work_mesh work = make_work_mesh(d.reference_points, d.triangles,
-                                  [](std::size_t f) { return "extraction: face " + std::to_string(f); });
-  auto offset = [&](std::size_t a, std::size_t b) { return frames[a].offset(q[a], q[b]); };
+class Quad_extractor {
+public:
+  Quad_extractor(const Domain& d, const Integer_lattice& lattice, const std::vector<Eigen::Vector3d>& q)
+      : m_d(d), m_lattice(lattice), m_q(q) {}
 
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> same_point;
-  for (std::size_t f = 0; f < d.number_of_faces(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      std::uint32_t a = d.triangles[f][k], b = d.triangles[f][(k + 1) % 3];
-      if (a > b) std::swap(a, b);
-      if (offset(a, b) == Eigen::Vector2i::Zero() && offset(b, a) == Eigen::Vector2i::Zero()) same_point.push_back({a, b});
+  Work_mesh run(bool mend, Extraction_report& report) {
+    build_work_mesh();
+    collapse_same_point_edges(report);
+    place_clusters();
+    join_cells(report);
+    if (mend) mend_triangles(report);
+    m_work.collect_garbage();
+    report.vertices = m_work.number_of_vertices();
+    for (Work_mesh::Face_index f : m_work.faces()) {
+      const std::size_t n = CGAL::degree(f, m_work);
+      (n == 4 ? report.quads : n == 3 ? report.triangles : report.other_faces) += 1;
     }
-  std::sort(same_point.begin(), same_point.end());
-  same_point.erase(std::unique(same_point.begin(), same_point.end()), same_point.end());
+    return std::move(m_work);
+  }
 
-  std::vector<std::uint32_t> parent(nv);
-  std::iota(parent.begin(), parent.end(), 0u);
-  auto find = [&](std::uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+
+private:
+  using Vertex = Work_mesh::Vertex_index;
+  using Halfedge = Work_mesh::Halfedge_index;
+  using Edge = Work_mesh::Edge_index;
+  using Face = Work_mesh::Face_index;
+
+  void build_work_mesh() {
+    m_work = make_work_mesh(m_d.reference_points, m_d.triangles,
+                            [](std::size_t f) { return "extraction: face " + std::to_string(f); });
+    m_class = m_work.add_property_map<Edge, Lattice_edge>("e:lattice_class", Lattice_edge::longer).first;
+    m_feature = m_work.add_property_map<Edge, char>("e:feature", 0).first;
+    m_inserted = m_work.add_property_map<Vertex, char>("v:inserted", 0).first;
+    for (Edge e : m_work.edges()) {
+      const std::uint32_t a = std::uint32_t(m_work.source(m_work.halfedge(e))), b = std::uint32_t(m_work.target(m_work.halfedge(e)));
+      const std::uint32_t le = m_lattice.edge_between(a, b);
+      m_class[e] = lattice_edge_class(m_lattice.offset[le]);
+      m_feature[e] = m_lattice.feature[le];
+    }
+    m_parent.resize(m_d.number_of_vertices());
+    std::iota(m_parent.begin(), m_parent.end(), 0u);
+  }
+
+  std::uint32_t find(std::uint32_t x) {
+    while (m_parent[x] != x) x = m_parent[x] = m_parent[m_parent[x]];
     return x;
-  };
-  std::vector<Eigen::Vector3d> lattice_point = q;
-  // Length in lattice units, in vertex a's lattice, from `from` (in a's plane) to `to`.
-  auto lattice_units = [&](std::uint32_t a, const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
-    return frames[a].coordinates(frames[a].project(to) - from).norm();
-  };
-  auto lattice_length = [&](std::uint32_t a, std::uint32_t b) {
-    return lattice_units(a, lattice_point[a], lattice_point[b]);
-  };
-  auto try_collapse = [&](Work_mesh::Edge_index e) -> std::int64_t {
-    if (!CGAL::Euler::does_satisfy_link_condition(e, work)) return -1;
-    const std::uint32_t a = std::uint32_t(work.source(work.halfedge(e))), b = std::uint32_t(work.target(work.halfedge(e)));
-    const std::uint32_t s = std::uint32_t(CGAL::Euler::collapse_edge(e, work));
-    parent[a] = parent[b] = s;
-    return s;
-  };
-  // A refused collapse may become possible once its neighbours have merged.
-  for (int pass = 0; pass < 3; ++pass) {
-    std::size_t refused = 0, done = 0;
-    for (const auto& e : same_point) {
-      const std::uint32_t a = find(e.first), b = find(e.second);
-      // Rounding is not transitive: clusters whose own lattice points differ
-      // (a chain of equal roundings across a singularity) stay apart.
-      if (a == b || lattice_length(a, b) >= 0.5) continue;
-      const auto h = CGAL::halfedge(Work_mesh::Vertex_index(a), Work_mesh::Vertex_index(b), work);
-      if (!h.second) continue;
-      if (try_collapse(CGAL::edge(h.first, work)) < 0) ++refused;
-      else ++done;
-    }
-    report.collapsed_edges += done;
-    report.refused_collapses = refused;
-    if (refused == 0 || done == 0) break;
   }
 
-  // Where two lattices meet out of phase (a seam of the position field) a
-  // lattice point can be split into nearby clusters: merge lattice vertices
-  // closer than half a lattice unit, shortest first (Instant Meshes removes
-  // such short edges too).
-  std::vector<std::pair<double, Work_mesh::Edge_index>> short_edges;
-  for (Work_mesh::Edge_index e : work.edges()) {
-    const double l = lattice_length(std::uint32_t(work.source(work.halfedge(e))), std::uint32_t(work.target(work.halfedge(e))));
-    if (l < 0.5) short_edges.push_back({l, e});
-  }
-  std::sort(short_edges.begin(), short_edges.end());
-  for (const auto& [l0, e] : short_edges) {
-    if (work.is_removed(e)) continue;
-    const std::uint32_t a = std::uint32_t(work.source(work.halfedge(e))), b = std::uint32_t(work.target(work.halfedge(e)));
-    if (lattice_length(a, b) >= 0.5) continue;
-    const Eigen::Vector3d mid = 0.5 * (lattice_point[a] + frames[a].project(lattice_point[b]));
-    const std::int64_t s = try_collapse(e);
-    if (s < 0) { ++report.refused_collapses; continue; }
-    lattice_point[std::size_t(s)] = mid;
-    ++report.collapsed_edges;
-  }
-
-  // Place each lattice vertex: its lattice point, brought onto the part of
-  // the reference surface its members cover (their incident triangles, or
-  // their boundary edges for a boundary vertex, or a corner it contains).
-  std::vector<std::vector<std::uint32_t>> members(nv);
-  for (std::uint32_t v = 0; v < nv; ++v) members[find(v)].push_back(v);
-  std::vector<std::vector<std::array<std::uint32_t, 2>>> boundary_edges(nv);
-  std::vector<char> on_boundary(nv, 0);
-  for (std::size_t f = 0; f < d.number_of_faces(); ++f)
-    for (int k = 0; k < 3; ++k)
-      if (d.is_feature_edge(f, k)) {
-        const std::uint32_t a = d.triangles[f][k], b = d.triangles[f][(k + 1) % 3];
-        boundary_edges[a].push_back({a, b});
-        boundary_edges[b].push_back({a, b});
-        on_boundary[a] = on_boundary[b] = 1;
+  /// Every same-point edge collapsed, in edge order, unless the link condition
+  /// fails; a refused collapse is retried once its neighbours have merged.
+  void collapse_same_point_edges(Extraction_report& report) {
+    std::vector<std::array<std::uint32_t, 2>> same;
+    for (std::uint32_t e = 0; e < m_lattice.edge_vertices.size(); ++e)
+      if (lattice_edge_class(m_lattice.offset[e]) == Lattice_edge::same_point) same.push_back(m_lattice.edge_vertices[e]);
+    for (int pass = 0; pass < 4; ++pass) {
+      std::size_t refused = 0, done = 0;
+      for (const auto& ab : same) {
+        const std::uint32_t a = find(ab[0]), b = find(ab[1]);
+        if (a == b) continue;
+        const auto h = CGAL::halfedge(Vertex(a), Vertex(b), m_work);
+        if (!h.second) continue;
+        const Edge e = CGAL::edge(h.first, m_work);
+        if (m_class[e] != Lattice_edge::same_point) continue;  // merged with a lattice edge: keep it
+        if (!CGAL::Euler::does_satisfy_link_condition(e, m_work)) { ++refused; continue; }
+        const std::uint32_t s = std::uint32_t(CGAL::Euler::collapse_edge(e, m_work));
+        m_parent[a] = m_parent[b] = s;
+        ++done;
       }
-  std::vector<double> angle_deficit(nv, 2. * 3.14159265358979323846);
-  for (const auto& t : d.triangles)
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d a = d.reference_points[t[(k + 1) % 3]] - d.reference_points[t[k]];
-      const Eigen::Vector3d b = d.reference_points[t[(k + 2) % 3]] - d.reference_points[t[k]];
-      angle_deficit[t[k]] -= std::atan2(a.cross(b).norm(), a.dot(b));
+      report.collapsed_edges += done;
+      report.refused_collapses = refused;
+      if (refused == 0 || done == 0) break;
     }
-  const Work_kernel::Construct_projected_point_3 project;
-  std::vector<int> rank(nv, 0);  // of a placement: 2 corner, 1 on a boundary or crease, 0 inside
-  for (Work_mesh::Vertex_index v : work.vertices()) {
-    const std::uint32_t s = std::uint32_t(v);
-    const Work_kernel::Point_3 target = to_point(lattice_point[s]);
-    double best = std::numeric_limits<double>::infinity();
-    Work_kernel::Point_3 placed = work.point(v);
-    auto consider = [&](const Work_kernel::Point_3& p) {
-      const double dist = CGAL::squared_distance(p, target);
-      if (dist < best) { best = dist; placed = p; }
-    };
-    // A corner stays a vertex: of the boundary or of feature lines (the first
-    // member met), else a cone point of the surface (a box corner: angle
-    // deficit over 30 deg; the deepest member), which the cluster around it
-    // would otherwise cut off.
+  }
+
+  /// Each cluster at the mean lattice point of its members, brought onto the
+  /// part of the reference surface its members cover (their triangles, their
+  /// boundary edges for a boundary cluster, or a corner it contains), so that
+  /// a cluster never jumps across a slit or between touching sheets.
+  void place_clusters() {
+    const Domain& d = m_d;
+    const std::size_t nv = d.number_of_vertices();
+    std::vector<std::vector<std::uint32_t>> members(nv);
+    for (std::uint32_t v = 0; v < nv; ++v) members[find(v)].push_back(v);
+    std::vector<std::vector<std::array<std::uint32_t, 2>>> boundary_edges(nv);
+    std::vector<char> on_boundary(nv, 0);
+    for (std::size_t f = 0; f < d.number_of_faces(); ++f)
+      for (int k = 0; k < 3; ++k)
+        if (d.is_feature_edge(f, k)) {
+          const std::uint32_t a = d.triangles[f][k], b = d.triangles[f][(k + 1) % 3];
+          boundary_edges[a].push_back({a, b});
+          boundary_edges[b].push_back({a, b});
+          on_boundary[a] = on_boundary[b] = 1;
+        }
+    std::vector<double> angle_deficit(nv, 2. * 3.14159265358979323846);
+    for (const auto& t : d.triangles)
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3d a = d.reference_points[t[(k + 1) % 3]] - d.reference_points[t[k]];
+        const Eigen::Vector3d b = d.reference_points[t[(k + 2) % 3]] - d.reference_points[t[k]];
+        angle_deficit[t[k]] -= std::atan2(a.cross(b).norm(), a.dot(b));
+      }
     auto is_corner = [&](std::uint32_t m) {
       const auto& be = boundary_edges[m];
       if (be.size() > 2) return true;  // three or more lines meet
@@ -217,223 +189,221 @@ Work_mesh extract_quad_dominant(const Domain& d, const std::vector<Lattice_frame
       };
       return is_line_corner(away(be[0]), away(be[1]));
     };
-    bool boundary = false;
-    std::int64_t kept = -1;
-    for (std::uint32_t m : members[s])
-      if (on_boundary[m]) {
-        boundary = true;
-        if (kept < 0 && is_corner(m)) kept = m;
-      }
-    double deepest = 0.5;
-    if (!boundary)
-      for (std::uint32_t m : members[s])
-        if (angle_deficit[m] > deepest) {
-          deepest = angle_deficit[m];
-          kept = m;
+    const Work_kernel::Construct_projected_point_3 project;
+    for (Vertex v : m_work.vertices()) {
+      const std::vector<std::uint32_t>& mem = members[std::uint32_t(v)];
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (std::uint32_t m : mem) mean += m_q[m];
+      const Work_kernel::Point_3 target = to_point(mean / double(mem.size()));
+      // A corner stays a vertex: of the boundary or of feature lines (the
+      // first member met), else a cone point of the surface (a box corner:
+      // angle deficit over 30 deg; the deepest member).
+      bool boundary = false;
+      std::int64_t kept = -1;
+      for (std::uint32_t m : mem)
+        if (on_boundary[m]) {
+          boundary = true;
+          if (kept < 0 && is_corner(m)) kept = m;
         }
-    if (kept >= 0) {
-      work.point(v) = to_point(d.reference_points[std::size_t(kept)]);
-      rank[s] = 2;
-      continue;
-    }
-    rank[s] = boundary ? 1 : 0;
-    for (std::uint32_t m : members[s]) {
-      if (boundary) {
-        for (const auto& e : boundary_edges[m])
-          consider(project(Work_kernel::Segment_3(to_point(d.reference_points[e[0]]), to_point(d.reference_points[e[1]])), target));
-      } else {
-        for (std::size_t k = d.vertex_face_offsets[m]; k < d.vertex_face_offsets[m + 1]; ++k) {
-          const auto& t = d.triangles[d.vertex_faces[k]];
-          const Work_kernel::Triangle_3 tri(to_point(d.reference_points[t[0]]), to_point(d.reference_points[t[1]]),
-                                            to_point(d.reference_points[t[2]]));
-          consider(tri.is_degenerate() ? to_point(d.reference_points[m]) : project(tri, target));
+      double deepest = 0.5;
+      if (!boundary)
+        for (std::uint32_t m : mem)
+          if (angle_deficit[m] > deepest) { deepest = angle_deficit[m]; kept = m; }
+      if (kept >= 0) { m_work.point(v) = to_point(d.reference_points[std::size_t(kept)]); continue; }
+      double best = std::numeric_limits<double>::infinity();
+      Work_kernel::Point_3 placed = m_work.point(v);
+      auto consider = [&](const Work_kernel::Point_3& p) {
+        const double dist = CGAL::squared_distance(p, target);
+        if (dist < best) { best = dist; placed = p; }
+      };
+      for (std::uint32_t m : mem) {
+        if (boundary) {
+          for (const auto& e : boundary_edges[m])
+            consider(project(Work_kernel::Segment_3(to_point(d.reference_points[e[0]]), to_point(d.reference_points[e[1]])), target));
+        } else {
+          for (std::size_t k = d.vertex_face_offsets[m]; k < d.vertex_face_offsets[m + 1]; ++k) {
+            const auto& t = d.triangles[d.vertex_faces[k]];
+            const Work_kernel::Triangle_3 tri(to_point(d.reference_points[t[0]]), to_point(d.reference_points[t[1]]),
+                                              to_point(d.reference_points[t[2]]));
+            consider(tri.is_degenerate() ? to_point(d.reference_points[m]) : project(tri, target));
+          }
         }
       }
+      m_work.point(v) = placed;
     }
-    work.point(v) = placed;
   }
 
-  // Placement onto a line can bring clusters whose lattice points were apart
-  // within a fraction of a cell (next to a corner, two clusters on one line):
-  // merge them, the survivor at the better-placed one's point (corner, then
-  // line, then the lower index).
-  auto placed_length = [&](Work_mesh::Vertex_index a, Work_mesh::Vertex_index b) {
-    const Eigen::Vector3d pa(work.point(a).x(), work.point(a).y(), work.point(a).z());
-    const Eigen::Vector3d pb(work.point(b).x(), work.point(b).y(), work.point(b).z());
-    const std::uint32_t ia = std::uint32_t(a);
-    return lattice_units(ia, frames[ia].project(pa), pb);
-  };
-  // Collapses e; the survivor takes vertex `keep`'s point, lattice point and rank.
-  auto merge_into = [&](Work_mesh::Edge_index e, std::uint32_t keep) {
-    const Work_kernel::Point_3 point = work.point(Work_mesh::Vertex_index(keep));
-    const Eigen::Vector3d lattice = lattice_point[keep];
-    const int keep_rank = rank[keep];
-    const std::int64_t s = try_collapse(e);
-    if (s < 0) { ++report.refused_collapses; return; }
-    work.point(Work_mesh::Vertex_index(std::uint32_t(s))) = point;
-    lattice_point[std::size_t(s)] = lattice;
-    rank[std::size_t(s)] = keep_rank;
-    ++report.collapsed_edges;
-  };
-  std::vector<std::pair<double, Work_mesh::Edge_index>> placed_short;
-  for (Work_mesh::Edge_index e : work.edges()) {
-    const double l = placed_length(work.source(work.halfedge(e)), work.target(work.halfedge(e)));
-    if (l < 0.5) placed_short.push_back({l, e});
-  }
-  std::stable_sort(placed_short.begin(), placed_short.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-  for (const auto& [l0, e] : placed_short) {
-    if (work.is_removed(e)) continue;
-    const Work_mesh::Vertex_index a = work.source(work.halfedge(e)), b = work.target(work.halfedge(e));
-    const std::uint32_t ia = std::uint32_t(a), ib = std::uint32_t(b);
-    if ((rank[ia] == 2 && rank[ib] == 2) || placed_length(a, b) >= 0.5) continue;
-    merge_into(e, rank[ia] > rank[ib] || (rank[ia] == rank[ib] && ia < ib) ? ia : ib);
-  }
+  bool is_feature(Halfedge h) const { return m_work.is_border(CGAL::edge(h, m_work)) || m_feature[CGAL::edge(h, m_work)]; }
+  bool is_triangle(Face f) const { return f != Work_mesh::null_face() && CGAL::degree(f, m_work) == 3; }
 
-  // Boundaries and creases are chains of edges of the clustering: flips and
-  // joins (which do not change the clusters) leave these edges alone.
-  std::set<std::pair<std::uint32_t, std::uint32_t>> feature_edges;
-  for (std::size_t f = 0; f < d.number_of_faces(); ++f)
-    for (int k = 0; k < 3; ++k)
-      if (d.is_feature_edge(f, k))
-        feature_edges.insert(std::minmax(find(d.triangles[f][k]), find(d.triangles[f][(k + 1) % 3])));
-  auto is_feature = [&](Work_mesh::Halfedge_index h) {
-    return work.is_border(CGAL::edge(h, work)) ||
-           feature_edges.count(std::minmax(std::uint32_t(work.source(h)), std::uint32_t(work.target(h)))) > 0;
-  };
-  // Clusters placed along one line can make a flat triangle (a vertex m on
-  // the edge joining two others): flip that edge towards m. (Where that edge
-  // is on the line itself, members of one cluster interleave along it; the
-  // triangle stays.)
-  for (int pass = 0; pass < 4; ++pass) {
-    std::size_t flips = 0;
-    for (Work_mesh::Face_index f : work.faces()) {
-      if (CGAL::degree(f, work) != 3) continue;
-      for (auto h : CGAL::halfedges_around_face(work.halfedge(f), work)) {
-        // h: edge u -> w, m the vertex opposite it.
-        const auto u = work.source(h), w = work.target(h), m = work.target(work.next(h));
-        const Work_kernel::Vector_3 mu = work.point(u) - work.point(m), mw = work.point(w) - work.point(m);
-        const double cosine = mu * mw / std::sqrt(mu.squared_length() * mw.squared_length());
-        if (!(cosine < -0.94)) continue;  // angle at m below 160 degrees
-        const auto o = work.opposite(h);
-        const auto x = work.target(work.next(o));
-        if (!is_feature(h) && CGAL::degree(work.face(o), work) == 3 && x != m && !CGAL::halfedge(m, x, work).second) {
-          CGAL::Euler::flip_edge(h, work);
-          ++flips;
-        }
-        break;
+  /// The two half cells on either side of a diagonal make one quad. Then
+  /// leftover triangles that share an edge (not a feature) are joined, the
+  /// pair whose quad has the squarest corners first.
+  void join_cells(Extraction_report& report) {
+    for (Edge e : m_work.edges()) {
+      const Halfedge h = m_work.halfedge(e);
+      if (m_class[e] != Lattice_edge::diagonal || is_feature(h)) continue;
+      if (is_triangle(m_work.face(h)) && is_triangle(m_work.face(m_work.opposite(h)))) {
+        CGAL::Euler::join_face(h, m_work);
+        ++report.cell_joins;
       }
     }
-    if (flips == 0) break;
+    std::vector<std::pair<double, Halfedge>> pairs;
+    for (Edge e : m_work.edges()) {
+      const Halfedge h = m_work.halfedge(e), o = m_work.opposite(h);
+      if (is_feature(h) || !is_triangle(m_work.face(h)) || !is_triangle(m_work.face(o))) continue;
+      const Vertex a = m_work.source(h), b = m_work.target(h), c = m_work.target(m_work.next(h)), x = m_work.target(m_work.next(o));
+      if (c == x) continue;
+      pairs.push_back({corner_error({a, x, b, c}), h});
+    }
+    std::stable_sort(pairs.begin(), pairs.end(), [](const auto& u, const auto& w) { return u.first < w.first; });
+    for (const auto& [err, h] : pairs)
+      if (is_triangle(m_work.face(h)) && is_triangle(m_work.face(m_work.opposite(h)))) {
+        CGAL::Euler::join_face(h, m_work);
+        ++report.other_joins;
+      }
   }
 
-  // Join triangle pairs into quads where they make a lattice cell: both
-  // diagonals of the quad about sqrt(2) lattice units, its sides shorter; the
-  // most cell-like pairs first.
-  auto length = [&](Work_mesh::Vertex_index a, Work_mesh::Vertex_index b) {
-    return lattice_length(std::uint32_t(a), std::uint32_t(b));
-  };
-  std::vector<std::pair<double, Work_mesh::Halfedge_index>> diagonals;
-  for (Work_mesh::Edge_index e : work.edges()) {
-    const auto h = work.halfedge(e), o = work.opposite(h);
-    if (is_feature(h)) continue;  // the quad would fold across the crease
-    if (CGAL::degree(work.face(h), work) != 3 || CGAL::degree(work.face(o), work) != 3) continue;
-    const auto a = work.source(h), b = work.target(h), c = work.target(work.next(h)), d = work.target(work.next(o));
-    const double ab = length(a, b), cd = length(c, d);
-    const double side = std::max({length(b, c), length(c, a), length(a, d), length(d, b)});
-    if (ab > 1.1 && cd > 1.1 && side < std::min(ab, cd))
-      diagonals.push_back({std::abs(ab - std::sqrt(2.)) + std::abs(cd - std::sqrt(2.)), h});
+  double corner_error(const std::array<Vertex, 4>& quad) const {
+    double err = 0.;
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector3d p = to_vector(m_work.point(quad[k]));
+      const Eigen::Vector3d u = to_vector(m_work.point(quad[(k + 1) % 4])) - p, w = to_vector(m_work.point(quad[(k + 3) % 4])) - p;
+      const double c = u.dot(w) / std::max(u.norm() * w.norm(), 1e-300);
+      err += c * c;
+    }
+    return err;
   }
-  std::stable_sort(diagonals.begin(), diagonals.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-  for (const auto& [score, h] : diagonals)
-    if (CGAL::degree(work.face(h), work) == 3 && CGAL::degree(work.face(work.opposite(h)), work) == 3)
-      CGAL::Euler::join_face(h, work);
-  split_large_faces(work);
-  work.collect_garbage();
-  report.vertices = work.number_of_vertices();
-  for (Work_mesh::Face_index f : work.faces()) {
-    const std::size_t n = CGAL::degree(f, work);
-    (n == 4 ? report.quads : n == 3 ? report.triangles : report.other_faces) += 1;
-  }
-  return work;
-}
 
-/// 1-to-4 midpoint subdivisions of a triangle soup, `levels` times; new points
-/// lie on the input triangles and `parent` maps every output triangle to the
-/// input triangle it lies in (so that face data carries over exactly).
-struct Refined_triangles {
-  std::vector<Eigen::Vector3d> points;
-  std::vector<std::array<std::uint32_t, 3>> triangles;
-  std::vector<std::uint32_t> parent;
+  /// Pairs leftover triangles along the cheapest dual path through quads to
+  /// another triangle (or to a boundary edge): a new vertex in the middle of
+  /// every crossed edge turns both triangles into quads; a quad the path
+  /// crosses straight is split in two, one where it turns into three around a
+  /// new centre. Straight steps cost 1 and turns 3, so paths follow quad
+  /// strips where they can. On a closed component triangles come in pairs,
+  /// so every one is mended.
+  void mend_triangles(Extraction_report& report) {
+    std::vector<Face> triangles;
+    for (Face f : m_work.faces())
+      if (is_triangle(f)) triangles.push_back(f);
+    std::map<Face, std::pair<double, Halfedge>> reached;  // cost and the halfedge entered through
+    for (Face source : triangles) {
+      if (!is_triangle(source)) continue;  // mended already as another's partner
+      reached.clear();
+      using Item = std::pair<double, std::size_t>;  // cost, halfedge index (deterministic order)
+      std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+      reached[source] = {0., Halfedge()};
+      for (Halfedge h : CGAL::halfedges_around_face(m_work.halfedge(source), m_work)) heap.push({1., std::size_t(h)});
+      Halfedge goal;  // the last halfedge crossed
+      bool found = false, at_boundary = false;
+      std::map<Halfedge, Halfedge> came_from;  // crossed halfedge -> the one crossed before (in the previous face)
+      std::map<Face, Halfedge> entered;        // face -> halfedge (inside it) it was entered through
+      while (!heap.empty()) {
+        const auto [cost, hi] = heap.top();
+        heap.pop();
+        const Halfedge h(static_cast<Work_mesh::size_type>(hi));  // crossing h, from face(h) into face(opposite(h))
+        const Halfedge g = m_work.opposite(h);
+        if (m_work.is_border(g)) {
+          if (!found) { goal = h; found = true; at_boundary = true; }
+          break;
+        }
+        const Face F = m_work.face(g);
+        if (reached.count(F)) continue;
+        reached[F] = {cost, g};
+        entered[F] = g;
+        if (is_triangle(F)) { goal = h; found = true; break; }
+        if (CGAL::degree(F, m_work) != 4) continue;
+        for (Halfedge x : CGAL::halfedges_around_face(g, m_work)) {
+          if (x == g) continue;
+          const bool straight = x == m_work.next(m_work.next(g));
+          const Halfedge xo = m_work.opposite(x);
+          if (!m_work.is_border(xo) && reached.count(m_work.face(xo))) continue;
+          if (!came_from.count(x)) came_from[x] = h;
+          heap.push({cost + (straight ? 1. : 3.), std::size_t(x)});
+        }
+      }
+      if (!found) continue;
+      // The crossed halfedges, from the source triangle on.
+      std::vector<Halfedge> path{goal};
+      while (m_work.face(path.back()) != source) path.push_back(came_from.at(path.back()));
+      std::reverse(path.begin(), path.end());
+      split_along(path);
+      ++(at_boundary ? report.mended_at_boundary : report.mended_strips);
+    }
+    for (Face f : m_work.faces())
+      if (is_triangle(f)) ++report.unmended_triangles;
+  }
+
+  /// A new vertex at the middle of every crossed halfedge; each quad between
+  /// two crossed edges is divided (see `mend_triangles()`).
+  void split_along(const std::vector<Halfedge>& path) {
+    std::vector<Face> quads;
+    std::vector<char> straight;
+    for (std::size_t i = 1; i < path.size(); ++i) {
+      quads.push_back(m_work.face(path[i]));
+      straight.push_back(path[i] == m_work.next(m_work.next(m_work.opposite(path[i - 1]))));
+    }
+    std::vector<Vertex> mids;
+    for (Halfedge h : path) mids.push_back(insert_midpoint(h));
+    for (std::size_t i = 0; i < quads.size(); ++i) {
+      const Halfedge n = split_between(quads[i], mids[i], mids[i + 1]);
+      if (straight[i] || n == Halfedge()) continue;
+      // A turn: the cut corner is a triangle; a centre on the cut makes it a
+      // quad and the rest a hexagon, which a cut from the centre to the
+      // opposite corner divides into two quads.
+      const Halfedge t = CGAL::degree(m_work.face(n), m_work) == 3 ? n : m_work.opposite(n);
+      const Vertex corner = m_work.target(m_work.next(t));
+      const Vertex far = m_work.target(m_work.next(m_work.next(m_work.opposite(t))));
+      const Vertex c = insert_midpoint(t);
+      // Where the cut corner's parallelogram closes: the middle of the quad's other diagonal.
+      const Work_kernel::Vector_3 across = m_work.point(mids[i + 1]) - m_work.point(corner);
+      m_work.point(c) = m_work.point(mids[i]) + across;
+      split_between(m_work.face(m_work.opposite(t)), c, far);
+    }
+  }
+
+  Vertex insert_midpoint(Halfedge h) {
+    const Work_kernel::Point_3 mid = CGAL::midpoint(m_work.point(m_work.source(h)), m_work.point(m_work.target(h)));
+    const char feature = m_feature[CGAL::edge(h, m_work)];
+    const Halfedge hn = CGAL::Euler::split_edge(h, m_work);
+    const Vertex m = m_work.target(hn);
+    m_work.point(m) = mid;
+    // Both halves of a split feature edge stay feature edges.
+    for (Halfedge k : {hn, m_work.next(hn)}) {
+      m_feature[CGAL::edge(k, m_work)] = feature;
+      m_class[CGAL::edge(k, m_work)] = Lattice_edge::unit;
+    }
+    m_inserted[m] = 1;
+    return m;
+  }
+
+  /// Splits face f by a new edge between two of its vertices; returns it (inside f's first part), or null.
+  Halfedge split_between(Face f, Vertex a, Vertex b) {
+    if (f == Face()) return Halfedge();
+    Halfedge ha, hb;
+    bool fa = false, fb = false;
+    for (Halfedge h : CGAL::halfedges_around_face(m_work.halfedge(f), m_work)) {
+      if (m_work.target(h) == a) { ha = h; fa = true; }
+      if (m_work.target(h) == b) { hb = h; fb = true; }
+    }
+    if (!fa || !fb || m_work.next(ha) == hb || m_work.next(hb) == ha) return Halfedge();
+    const Halfedge n = CGAL::Euler::split_face(ha, hb, m_work);
+    m_class[CGAL::edge(n, m_work)] = Lattice_edge::unit;
+    m_feature[CGAL::edge(n, m_work)] = 0;
+    return n;
+  }
+
+  const Domain& m_d;
+  const Integer_lattice& m_lattice;
+  const std::vector<Eigen::Vector3d>& m_q;
+  Work_mesh m_work;
+  Work_mesh::Property_map<Edge, Lattice_edge> m_class;
+  Work_mesh::Property_map<Edge, char> m_feature;
+  std::vector<std::uint32_t> m_parent;
+  Work_mesh::Property_map<Vertex, char> m_inserted;  // midpoints of chords, to be brought onto the surface
 };
 
-inline Refined_triangles refine_midpoint(const std::vector<Eigen::Vector3d>& points,
-                                         const std::vector<std::array<std::uint32_t, 3>>& triangles, int levels) {
-  Refined_triangles r{points, triangles, std::vector<std::uint32_t>(triangles.size())};
-  std::iota(r.parent.begin(), r.parent.end(), 0u);
-  for (int level = 0; level < levels; ++level) {
-    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> midpoint;
-    auto mid = [&](std::uint32_t a, std::uint32_t b) {
-      const auto key = std::minmax(a, b);
-      const auto it = midpoint.find(key);
-      if (it != midpoint.end()) return it->second;
-      r.points.push_back(0.5 * (r.points[a] + r.points[b]));
-      return midpoint[key] = std::uint32_t(r.points.size() - 1);
-    };
-    std::vector<std::array<std::uint32_t, 3>> next;
-    std::vector<std::uint32_t> next_parent;
-    next.reserve(4 * r.triangles.size());
-    for (std::size_t f = 0; f < r.triangles.size(); ++f) {
-      const auto [a, b, c] = r.triangles[f];
-      const std::uint32_t ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
-      for (const auto& t : {std::array<std::uint32_t, 3>{a, ab, ca}, {ab, b, bc}, {ca, bc, c}, {ab, bc, ca}}) {
-        next.push_back(t);
-        next_parent.push_back(r.parent[f]);
-      }
-    }
-    r.triangles = std::move(next);
-    r.parent = std::move(next_parent);
-  }
-  return r;
-}
-
 } // namespace internal
-
-/// \ingroup PkgDAQMRef
-/// Extracts the quad-dominant mesh of the position field (section 6): one
-/// vertex per lattice point covered by the field, edges between lattice
-/// neighbours, quads for lattice cells, triangles where the lattice is
-/// irregular (near singularities). The output is an oriented manifold polygon
-/// mesh with the topology of `mesh` (every component keeps its Euler
-/// characteristic, boundaries stay boundaries) and its vertices on `mesh`.
-///
-/// `vertex_cross_map` and `vertex_position_field_map` are the outputs of
-/// `compute_cross_field()` and `compute_position_field()`, `lattice_scale` the
-/// latter's `Position_field_report::lattice_scale`.
-/// Named parameters: `vertex_point_map` of `mesh`, `crease_angle` (as for the fields).
-template <typename TriangleMesh, typename FaceMetricMap, typename VertexCrossMap, typename VertexPositionFieldMap,
-          typename PolygonMesh, typename NamedParameters = CGAL::parameters::Default_named_parameters>
-Extraction_report extract_quad_dominant_mesh(const TriangleMesh& mesh, FaceMetricMap face_metric_map,
-                                             VertexCrossMap vertex_cross_map,
-                                             VertexPositionFieldMap vertex_position_field_map, double lattice_scale,
-                                             PolygonMesh& quad_mesh,
-                                             const NamedParameters& np = CGAL::parameters::default_values()) {
-  internal::Triangle_domain<TriangleMesh> domain(mesh, internal::reference_point_map(mesh, np));
-  domain.crease_cosine = internal::crease_cosine(np);
-  std::vector<internal::Boundary_tangents> tangents;
-  const auto no_guidance = CGAL::Constant_property_map<typename internal::Triangle_domain<TriangleMesh>::face_descriptor,
-                                                       Guidance_direction>(Guidance_direction());
-  const internal::Hierarchy_level finest = internal::finest_level(domain, face_metric_map, no_guidance, tangents);
-  std::vector<Eigen::Vector3d> cross, q;
-  for (auto v : domain.vertices) {
-    cross.push_back(get(vertex_cross_map, v));
-    q.push_back(get(vertex_position_field_map, v));
-  }
-  Extraction_report report;
-  const internal::Work_mesh work =
-      internal::extract_quad_dominant(domain, internal::lattice_frames(finest, cross, lattice_scale), q, report);
-  CGAL::copy_face_graph(work, quad_mesh);
-  return report;
-}
 
 } // namespace Deformation_aware_quad_meshing
 } // namespace CGAL

@@ -7,9 +7,7 @@
 #include <CGAL/Deformation_aware_quad_meshing/metric_policies.h>
 #include <CGAL/Deformation_aware_quad_meshing/pose_transfer.h>
 #include <CGAL/Deformation_aware_quad_meshing/quad_extraction.h>
-
-#include <CGAL/Subdivision_method_3/subdivision_hosts_3.h>
-#include <CGAL/Subdivision_method_3/subdivision_masks_3.h>
+#include <CGAL/Deformation_aware_quad_meshing/internal/reference_refinement.h>
 
 #include <boost/property_map/property_map.hpp>
 
@@ -24,7 +22,8 @@ struct Quadrangulation_report {
   Deformation_metric_report metric;
   Cross_field_report cross_field;
   Position_field_report position_field;
-  Extraction_report extraction;   ///< of the quad-dominant mesh
+  Integer_parametrization_report integer_parametrization;
+  Extraction_report extraction;
   int refinement_levels = 0;      ///< 1-to-4 midpoint subdivisions of the reference before the fields
   std::size_t field_vertices = 0; ///< vertices the fields were solved on
   int sizing_attempts = 0;        ///< position-field solves to hit the face count
@@ -33,10 +32,24 @@ struct Quadrangulation_report {
 };
 
 /// \ingroup PkgDAQMRef
+/// The refined reference the fields were solved on, and the fields the quad
+/// mesh was extracted from (with `store_fields(true)`): what `daqm fields` shows.
+struct Quadrangulation_fields {
+  std::vector<Eigen::Vector3d> points;                  ///< refined reference on pose 0
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  std::vector<std::uint32_t> parent;                    ///< input face of every refined triangle
+  std::vector<Eigen::Vector3d> cross;                   ///< per vertex: one g-unit member of the (combed) cross
+  std::vector<Eigen::Vector3d> lattice_point;           ///< per vertex: lattice point, re-solved with the integer offsets
+  std::vector<char> cross_singular;                     ///< per triangle
+  std::vector<char> position_singular;                  ///< per triangle, before the integer correction
+};
+
+/// \ingroup PkgDAQMRef
 template <typename TriangleMesh>
 struct Quadrangulation {
   Quad_embedding<TriangleMesh> embedding;
   Quadrangulation_report report;
+  Quadrangulation_fields fields;  ///< empty unless `store_fields(true)`
 };
 
 namespace internal {
@@ -61,44 +74,24 @@ int refinement_levels(const Domain& d, const std::vector<Eigen::Matrix3d>& metri
   return levels;
 }
 
-/// CGAL's linear mask for `PQQ()`, with boundary vertices kept. In CGAL 5.5
-/// `PQQ` asks `border_node()` for the new position of each boundary vertex,
-/// and `Linear_mask_3` leaves it unset: boundary vertices came out with
-/// uninitialised coordinates (seen as denormals and faces across a tube).
-template <typename Mesh>
-struct Midpoint_mask : CGAL::Linear_mask_3<Mesh> {
-  using Base = CGAL::Linear_mask_3<Mesh>;
-  using Base::Base;
-  template <typename Halfedge, typename Point>
-  void border_node(Halfedge h, Point& edge_point, Point& vertex_point) {
-    this->edge_node(h, edge_point);
-    vertex_point = get(this->vpmap, CGAL::target(h, *(this->pmesh)));
-  }
-};
-
-inline std::size_t final_face_count(const Work_mesh& m, bool quad_dominant) {
-  if (quad_dominant) return m.number_of_faces();
-  std::size_t n = 0;
-  for (auto f : m.faces()) n += CGAL::degree(f, m);  // midpoint subdivision: an n-gon becomes n quads
-  return n;
-}
-
 } // namespace internal
 
 /// \ingroup PkgDAQMRef
 /// The whole pipeline of the paper: the pose metrics of `poses` (a PoseRange
 /// such as `Pose_set`, on `reference_mesh`) combined into one metric on pose 0
 /// (sections 4-5), the metric-aware cross and position fields (section 6.1),
-/// extraction of the quad-dominant mesh and one midpoint subdivision into pure
-/// quads (section 6). Writes the quad mesh on pose 0 into `quad_mesh` and
+/// the integer offsets of the position field made consistent around every
+/// non-singular face (QuadriFlow's flow step), and the extraction of a pure
+/// quad mesh, one quad per lattice cell (section 6). Writes the quad mesh on pose 0 into `quad_mesh` and
 /// returns its embedding (use `deform_to_pose()` for the other poses).
 ///
 /// Named parameters: `pose_metric` (`Euclidean_metric()`), `extremal_combiner`
 /// (`Approximate_maximum_combiner()`), `orientation_guidance`
-/// (`Curvature_guidance()`), `number_of_output_faces` (1000; final faces,
-/// matched within a few percent), `quad_dominant` (false), `random_seed`,
+/// (`Curvature_guidance()`), `number_of_output_faces` (1000; quads,
+/// matched within a few percent), `quad_dominant` (false: leftover triangles
+/// are mended into quads; true keeps them), `random_seed`, `guidance_salient_threshold`,
 /// `face_count_tolerance` (0.02), `crease_angle` (0: none), `number_of_iterations`, `guidance_weight`, `boundary_alignment`,
-/// `number_of_threads`, `progress_callback`, `vertex_point_map` (pose 0).
+/// `number_of_threads`, `progress_callback`, `vertex_point_map` (pose 0), `store_fields` (false).
 template <typename TriangleMesh, typename PoseRange, typename PolygonMesh,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
 Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_mesh, const PoseRange& poses,
@@ -113,6 +106,7 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   const bool quad_dominant = internal::choose(np, internal_np::quad_dominant_t{}, false);
   const double tolerance = internal::choose(np, internal_np::face_count_tolerance_t{}, 0.02);
   const Progress_callback progress = internal::choose(np, internal_np::progress_callback_t{}, Progress_callback());
+  const bool store_fields = internal::choose(np, internal_np::store_fields_t{}, false);
   if (!(target >= 1.)) throw std::invalid_argument("quadrangulate_poses: number_of_output_faces must be at least 1");
   const internal::Cross_field_options field_options(np);
   auto note = [&](const char* stage) { if (progress) progress(stage, 1.); };
@@ -137,9 +131,8 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   t0 = Clock::now();
   const double g_area = internal::g_area(domain, boost::make_iterator_property_map(metric_of.begin(), fim));
   if (!(g_area > 0.)) throw Input_error("quadrangulate_poses: the reference mesh has no area in the metric");
-  // Midpoint subdivision turns an n-gon into n quads: about 4 per lattice cell.
-  const double cells = quad_dominant ? target : target / 4.;
-  double h = std::sqrt(g_area / cells);
+  // One quad per lattice cell.
+  double h = std::sqrt(g_area / target);
   report.refinement_levels = internal::refinement_levels(domain, metric_of, h, std::size_t(1) << 24);
   const internal::Refined_triangles fine =
       internal::refine_midpoint(domain.reference_points, domain.triangles, report.refinement_levels);
@@ -175,18 +168,38 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
                                                                      field_options.threads, field_options.align_boundary, q);
     fields_s += seconds(t0);
     t0 = Clock::now();
+    Integer_parametrization_report integer;
+    internal::Integer_lattice lattice =
+        internal::build_integer_lattice(problem.domain, problem.levels[0], cross, q, h, integer);
+    position.singular_faces = internal::position_singular_faces(problem.domain, lattice);
+    internal::cancel_residuals(problem.domain, lattice, integer);
+    internal::remove_flips(problem.domain, lattice, integer);
+    internal::count_lattice_defects(problem.domain, lattice, integer);
+    const std::vector<Eigen::Vector3d> q_even = internal::solve_positions_with_offsets(problem.domain, lattice, q);
     Extraction_report extraction;
-    internal::Work_mesh m = internal::extract_quad_dominant(
-        problem.domain, internal::lattice_frames(problem.levels[0], cross, h), q, extraction);
+    internal::Work_mesh m = internal::Quad_extractor<decltype(problem.domain)>(problem.domain, lattice, q_even)
+                                .run(!quad_dominant, extraction);
     extraction_s += seconds(t0);
     ++report.sizing_attempts;
-    const double count = double(internal::final_face_count(m, quad_dominant));
+    const double count = double(m.number_of_faces());
     const double error = std::abs(count - target) / target;
     if (error < best_error) {
       best_error = error;
       best = std::move(m);
       report.position_field = std::move(position);
+      report.integer_parametrization = integer;
       report.extraction = extraction;
+      if (store_fields) {
+        Quadrangulation_fields& s = result.fields;
+        s.points = fine.points;
+        s.triangles = fine.triangles;
+        s.parent = fine.parent;
+        s.cross = lattice.cross;
+        s.lattice_point = q_even;
+        s.cross_singular = lattice.cross_singular;
+        s.position_singular.assign(fine.triangles.size(), 0);
+        for (std::size_t f : report.position_field.singular_faces) s.position_singular[f] = 1;
+      }
     }
     if (error <= tolerance || count == 0.) break;
     if (count > target) h_fine = std::max(h_fine, h);
@@ -198,12 +211,11 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   t0 = Clock::now();
   // One AABB tree on pose 0 serves the projection of new points and the embedding.
   const Reference_locator<TriangleMesh, std::decay_t<decltype(vpm)>> locator(reference_mesh, vpm);
-  if (!quad_dominant) {
-    CGAL::Subdivision_method_3::PQQ(best, internal::Midpoint_mask<internal::Work_mesh>(&best, get(CGAL::vertex_point, best)),
-                                    CGAL::parameters::number_of_iterations(1));
-    // New points are midpoints of chords: bring them back onto pose 0.
+  // Points inserted by the mending are midpoints of chords: bring them onto pose 0.
+  if (auto inserted = best.property_map<internal::Work_mesh::Vertex_index, char>("v:inserted"); inserted.second) {
     using Point = typename decltype(locator)::Point_3;
     for (auto v : best.vertices()) {
+      if (!inserted.first[v]) continue;
       const auto& p = best.point(v);
       const Point c = locator.closest_point(Point(p.x(), p.y(), p.z()));
       best.point(v) = internal::Work_kernel::Point_3(CGAL::to_double(c.x()), CGAL::to_double(c.y()), CGAL::to_double(c.z()));

@@ -51,9 +51,9 @@ struct Any_pose_metric
 struct Any_guidance : internal::Variant_holder<std::variant<No_guidance, Curvature_guidance, Stretch_guidance>> {
   static constexpr const char* choices = "curvature|stretch|none";
   bool requires_curvature = false;
-  explicit Any_guidance(const std::string& name, double salient_threshold = 0.) {
+  explicit Any_guidance(const std::string& name) {
     if (name == "none") v = No_guidance();
-    else if (name == "curvature") v = Curvature_guidance(salient_threshold);
+    else if (name == "curvature") v = Curvature_guidance();
     else if (name == "stretch") v = Stretch_guidance();
     else internal::unknown_choice("guidance", name, choices);
     requires_curvature = visit([](const auto& g) { return g.requires_curvature; });

@@ -1,0 +1,275 @@
+// Copyright (c) 2026 DAQM contributors. Header-only, C++17.
+#ifndef CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTEGER_PARAMETRIZATION_H
+#define CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTEGER_PARAMETRIZATION_H
+
+#include <CGAL/Deformation_aware_quad_meshing/position_field.h>
+
+#include <Eigen/Sparse>
+#include <Eigen/IterativeLinearSolvers>
+
+#include <algorithm>
+#include <queue>
+
+namespace CGAL {
+namespace Deformation_aware_quad_meshing {
+
+namespace internal {
+
+/// Moves residual units of the face sums along cheapest dual paths until they
+/// cancel: successive shortest paths of the min-cost flow of QuadriFlow
+/// (Huang et al. 2018), searched on faces x 4 unit directions so that the
+/// matchings (quarter turns on cut edges) are followed exactly, which a plain
+/// network on u and v separately cannot do. A unit is absorbed by a face whose
+/// residual it cancels, by a cross-singular face, or by a boundary edge along
+/// the boundary's lattice line. The cost of changing an edge offset is the
+/// increase of its squared rounding error in lattice units (the g-norm over h):
+/// corrections land where the position field was least sure.
+template <typename Domain>
+void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrization_report& report,
+                      std::size_t max_settled = 200000) {
+  const std::size_t nf = d.number_of_faces();
+  const auto& T = d.triangles;
+  std::vector<Eigen::Vector2i> r(nf, Eigen::Vector2i::Zero());
+  for (std::size_t f = 0; f < nf; ++f)
+    if (!L.cross_singular[f]) {
+      r[f] = L.residual(T, f);
+      if (r[f] != Eigen::Vector2i::Zero()) ++report.position_singularities_before;
+    }
+  for (std::size_t f = 0; f < nf; ++f)
+    if (!L.cross_singular[f] && L.integer_area(T, f) < 0) ++report.flipped_faces_before;
+  for (const Eigen::Vector2i& t : L.offset)
+    if (t.cwiseAbs().maxCoeff() > 1) ++report.long_edges_before;
+  const Eigen::Vector2i units[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+  auto unit_index = [&](const Eigen::Vector2i& w) { return w.x() == 1 ? 0 : w.y() == 1 ? 1 : w.x() == -1 ? 2 : 3; };
+  // Along the lattice line of a feature edge only: the edge stays on it.
+  auto along_feature = [&](std::uint32_t e, const Eigen::Vector2i& delta) {
+    const Eigen::Vector2d& c = L.continuous[e];
+    return std::abs(c.x()) >= std::abs(c.y()) ? delta.y() == 0 : delta.x() == 0;
+  };
+  // Changing an edge: the increase of its rounding error, plus a penalty
+  // where the change alone would flip one of its faces or make it longer
+  // than a cell (a path crosses two edges of every face it passes, so this
+  // is a local estimate), plus a little per step for short paths.
+  auto change_cost = [&](std::uint32_t e, const Eigen::Vector2i& delta, std::size_t f, std::int64_t g) {
+    const Eigen::Vector2d now = L.offset[e].cast<double>() - L.continuous[e];
+    const Eigen::Vector2d next = now + delta.cast<double>();
+    double cost = std::max(next.squaredNorm() - now.squaredNorm(), 0.) + 0.1;
+    L.offset[e] += delta;
+    if ((L.offset[e]).cwiseAbs().maxCoeff() > 1) cost += 4.;
+    if (!L.cross_singular[f] && L.integer_area(T, f) < 0) cost += 4.;
+    if (g >= 0 && !L.cross_singular[std::size_t(g)] && L.integer_area(T, std::size_t(g)) < 0) cost += 4.;
+    L.offset[e] -= delta;
+    return cost;
+  };
+  // Neighbour face across slot k of f (and its slot), or -1.
+  auto across = [&](std::size_t f, int k, int& slot) -> std::int64_t {
+    const std::int64_t g = d.face_neighbours[f][k];
+    if (g < 0) return -1;
+    const std::uint32_t e = L.face_edges[f][k];
+    for (int j = 0; j < 3; ++j)
+      if (L.face_edges[std::size_t(g)][j] == e) { slot = j; return g; }
+    return -1;
+  };
+  struct Step { std::uint32_t state; std::uint32_t edge; Eigen::Vector2i delta; };
+  std::vector<double> dist;
+  std::vector<Step> from;
+  std::vector<std::uint32_t> touched;
+  using Item = std::pair<double, std::uint32_t>;
+  for (std::size_t source = 0; source < nf; ++source) {
+    // Each move takes one unit off the source; the bound only guards against a cycle.
+    for (int moves = 0; !L.cross_singular[source] && r[source] != Eigen::Vector2i::Zero(); ++moves) {
+      if (moves > 4 * r[source].cwiseAbs().sum() + 8) { ++report.unresolved_units; break; }
+      const Eigen::Vector2i u = r[source].x() != 0 ? Eigen::Vector2i(r[source].x() > 0 ? 1 : -1, 0)
+                                                   : Eigen::Vector2i(0, r[source].y() > 0 ? 1 : -1);
+      if (dist.empty()) { dist.assign(4 * nf, std::numeric_limits<double>::infinity()); from.resize(4 * nf); }
+      std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+      const std::uint32_t start = std::uint32_t(4 * source + unit_index(u));
+      dist[start] = 0.;
+      touched.push_back(start);
+      heap.push({0., start});
+      std::int64_t goal = -1;        // state reached
+      Step sink{0, std::uint32_t(-1), Eigen::Vector2i::Zero()};  // boundary edge absorbing at goal
+      double goal_cost = std::numeric_limits<double>::infinity();
+      std::size_t settled = 0;
+      while (!heap.empty()) {
+        const auto [c, s] = heap.top();
+        heap.pop();
+        if (c > dist[s] || c >= goal_cost) { if (c >= goal_cost) break; continue; }
+        if (++settled > max_settled) break;
+        const std::size_t f = s / 4;
+        const Eigen::Vector2i w = units[s % 4];
+        if (s != start) {
+          const bool absorbs = L.cross_singular[f] || (r[f] + w).cwiseAbs().sum() < r[f].cwiseAbs().sum();
+          if (absorbs) { goal = s; goal_cost = c; sink.edge = std::uint32_t(-1); break; }
+        }
+        for (int k = 0; k < 3; ++k) {
+          const std::uint32_t e = L.face_edges[f][k];
+          const Eigen::Matrix2i A = L.slot_map(T, f, k);
+          const Eigen::Vector2i delta = -(A.transpose() * w);
+          if (L.feature[e] && !along_feature(e, delta)) continue;
+          int slot = 0;
+          const std::int64_t g = across(f, k, slot);
+          const double cost = c + change_cost(e, delta, f, g);
+          if (g < 0) {
+            // A boundary edge absorbs the unit: only f's sum changes.
+            if (cost < goal_cost) { goal = s; goal_cost = cost; sink = {s, e, delta}; }
+            continue;
+          }
+          const Eigen::Vector2i w2 = L.slot_map(T, std::size_t(g), slot) * delta;  // added to g's sum
+          const std::uint32_t s2 = std::uint32_t(4 * std::size_t(g) + unit_index(w2));
+          if (cost < dist[s2]) {
+            if (!std::isfinite(dist[s2])) touched.push_back(s2);
+            dist[s2] = cost;
+            from[s2] = {s, e, delta};
+            heap.push({cost, s2});
+          }
+        }
+      }
+      if (goal < 0) {
+        ++report.unresolved_units;
+        r[source] -= u;  // leave it: the extraction mends the face locally
+        for (std::uint32_t s : touched) dist[s] = std::numeric_limits<double>::infinity();
+        touched.clear();
+        continue;
+      }
+      // Apply the path: every crossed edge changes by its delta.
+      std::vector<std::size_t> faces_on_path;
+      if (sink.edge != std::uint32_t(-1)) { L.offset[sink.edge] += sink.delta; ++report.edge_changes; }
+      for (std::uint32_t s = std::uint32_t(goal); s != start; s = from[s].state) {
+        L.offset[from[s].edge] += from[s].delta;
+        ++report.edge_changes;
+        faces_on_path.push_back(s / 4);
+      }
+      faces_on_path.push_back(source);
+      for (std::size_t f : faces_on_path) r[f] = L.cross_singular[f] ? Eigen::Vector2i::Zero() : L.residual(T, f);
+      ++report.unit_moves;
+      for (std::uint32_t s : touched) dist[s] = std::numeric_limits<double>::infinity();
+      touched.clear();
+    }
+  }
+}
+
+/// The counts after the correction.
+template <typename Domain>
+void count_lattice_defects(const Domain& d, const Integer_lattice& L, Integer_parametrization_report& report) {
+  const auto& T = d.triangles;
+  report.position_singularities_after = report.flipped_faces = report.long_edges = 0;
+  for (std::size_t f = 0; f < d.number_of_faces(); ++f) {
+    if (L.cross_singular[f]) continue;
+    if (L.residual(T, f) != Eigen::Vector2i::Zero()) ++report.position_singularities_after;
+    if (L.integer_area(T, f) < 0) ++report.flipped_faces;
+  }
+  for (const Eigen::Vector2i& t : L.offset)
+    if (t.cwiseAbs().maxCoeff() > 1) ++report.long_edges;
+}
+
+/// Removes flips (faces whose integer triangle has negative area) and long
+/// edges by moving single vertices to a neighbouring lattice point: a vertex
+/// move changes the offsets of all its edges together, so every face sum stays
+/// as it is (QuadriFlow removes flips by local offset changes too). A move is
+/// kept when it lowers, around the vertex, the flipped faces and long edges
+/// first, then the squared rounding error.
+template <typename Domain>
+void remove_flips(const Domain& d, Integer_lattice& L, Integer_parametrization_report& report, int passes = 8) {
+  const std::size_t nv = d.number_of_vertices(), nf = d.number_of_faces();
+  const auto& T = d.triangles;
+  std::vector<std::vector<std::uint32_t>> vertex_edges(nv);
+  for (std::uint32_t e = 0; e < L.edge_vertices.size(); ++e)
+    for (std::uint32_t v : L.edge_vertices[e]) vertex_edges[v].push_back(e);
+  auto badness = [&](std::uint32_t v) {
+    double b = 0.;
+    for (std::size_t k = d.vertex_face_offsets[v]; k < d.vertex_face_offsets[v + 1]; ++k) {
+      const std::size_t f = d.vertex_faces[k];
+      if (!L.cross_singular[f] && L.integer_area(T, f) < 0) b += 100.;
+    }
+    for (std::uint32_t e : vertex_edges[v]) {
+      if (L.offset[e].cwiseAbs().maxCoeff() > 1) b += 100.;
+      b += (L.offset[e].cast<double>() - L.continuous[e]).squaredNorm();
+    }
+    return b;
+  };
+  // Moves vertex v by delta (in v's lattice coordinates).
+  auto shift = [&](std::uint32_t v, const Eigen::Vector2i& delta) {
+    for (std::uint32_t e : vertex_edges[v])
+      L.offset[e] += L.edge_vertices[e][0] == v ? Eigen::Vector2i(-delta) : Eigen::Vector2i(quarter_rotation(L.rotation[e]) * delta);
+  };
+  const Eigen::Vector2i moves[8] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}, {1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
+  for (int pass = 0; pass < passes; ++pass) {
+    std::vector<std::uint32_t> candidates;
+    for (std::size_t f = 0; f < nf; ++f)
+      if (!L.cross_singular[f] && L.integer_area(T, f) < 0)
+        for (std::uint32_t v : T[f]) candidates.push_back(v);
+    for (std::uint32_t e = 0; e < L.edge_vertices.size(); ++e)
+      if (L.offset[e].cwiseAbs().maxCoeff() > 1)
+        for (std::uint32_t v : L.edge_vertices[e]) candidates.push_back(v);
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    std::size_t improved = 0;
+    for (std::uint32_t v : candidates) {
+      // Boundary and crease vertices stay on their lattice line.
+      bool on_feature = false;
+      for (std::uint32_t e : vertex_edges[v]) on_feature = on_feature || L.feature[e];
+      if (on_feature) continue;
+      const double before = badness(v);
+      double best = before;
+      int best_move = -1;
+      for (int m = 0; m < 8; ++m) {
+        shift(v, moves[m]);
+        const double b = badness(v);
+        shift(v, -moves[m]);
+        if (b < best - 1e-9) { best = b; best_move = m; }
+      }
+      if (best_move >= 0) { shift(v, moves[best_move]); ++improved; ++report.vertex_moves; }
+    }
+    if (improved == 0) break;
+  }
+}
+
+/// The lattice points re-solved with the integer offsets fixed: least squares
+/// sum over edges |q_b - q_a - B_a t_ab|^2 (B_a = h times a's g-cross, so the
+/// norm is the metric's scaled to lattice units) plus a weak pull
+/// (`anchor`) to the position field's points, which fixes the translation.
+/// The result is a lattice as even as the metric allows, with every cluster of
+/// same-point vertices at one point.
+template <typename Domain>
+std::vector<Eigen::Vector3d> solve_positions_with_offsets(const Domain& d, const Integer_lattice& L,
+                                                          const std::vector<Eigen::Vector3d>& q, double anchor = 0.01,
+                                                          int iterations = 200) {
+  const std::size_t nv = d.number_of_vertices();
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(4 * L.edge_vertices.size() + nv);
+  Eigen::MatrixXd rhs(nv, 3), x0(nv, 3);
+  for (std::size_t v = 0; v < nv; ++v) {
+    triplets.emplace_back(int(v), int(v), anchor);
+    rhs.row(v) = anchor * q[v].transpose();
+    x0.row(v) = q[v].transpose();
+  }
+  for (std::size_t e = 0; e < L.edge_vertices.size(); ++e) {
+    const int a = int(L.edge_vertices[e][0]), b = int(L.edge_vertices[e][1]);
+    const Eigen::Vector3d target = L.frames[std::size_t(a)].basis * L.offset[e].cast<double>();
+    triplets.emplace_back(a, a, 1.);
+    triplets.emplace_back(b, b, 1.);
+    triplets.emplace_back(a, b, -1.);
+    triplets.emplace_back(b, a, -1.);
+    rhs.row(a) -= target.transpose();
+    rhs.row(b) += target.transpose();
+  }
+  const Eigen::Index n = Eigen::Index(nv);
+  Eigen::SparseMatrix<double> A(n, n);
+  A.setFromTriplets(triplets.begin(), triplets.end());
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg;
+  cg.setMaxIterations(iterations);
+  cg.setTolerance(1e-8);
+  cg.compute(A);
+  const Eigen::MatrixXd x = cg.solveWithGuess(rhs, x0);
+  std::vector<Eigen::Vector3d> out(nv);
+  for (std::size_t v = 0; v < nv; ++v) out[v] = x.row(v).transpose();
+  return out;
+}
+
+} // namespace internal
+
+} // namespace Deformation_aware_quad_meshing
+} // namespace CGAL
+
+#endif

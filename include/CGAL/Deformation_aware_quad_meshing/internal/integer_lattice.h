@@ -1,0 +1,207 @@
+// Copyright (c) 2026 DAQM contributors. Header-only, C++17.
+#ifndef CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTERNAL_INTEGER_LATTICE_H
+#define CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTERNAL_INTEGER_LATTICE_H
+
+#include <CGAL/Deformation_aware_quad_meshing/internal/lattice_frame.h>
+
+#include <algorithm>
+
+namespace CGAL {
+namespace Deformation_aware_quad_meshing {
+
+/// \ingroup PkgDAQMRef
+/// What `make_integer_consistent()` did.
+struct Integer_parametrization_report {
+  /// Non-singular faces whose edge offsets do not sum to zero (position
+  /// singularities), before and after the correction.
+  std::size_t position_singularities_before = 0, position_singularities_after = 0;
+  std::size_t cross_singular_faces = 0;
+  std::size_t combed_rotations = 0;  ///< edges whose matching stays a quarter turn after combing (cuts)
+  std::size_t unit_moves = 0;        ///< unit corrections moved along dual paths
+  std::size_t edge_changes = 0;      ///< edge offsets changed by one unit
+  std::size_t vertex_moves = 0;      ///< single-vertex lattice moves that removed flips or long edges
+  std::size_t unresolved_units = 0;  ///< residual units no path could cancel (left in place)
+  /// Edges with an offset component beyond one cell, and faces whose integer
+  /// triangle has negative area, before and after the correction.
+  std::size_t long_edges_before = 0, long_edges = 0;
+  std::size_t flipped_faces_before = 0, flipped_faces = 0;
+};
+
+namespace internal {
+
+/// k quarter turns of lattice coordinates: (x, y) -> (-y, x) for k = 1.
+inline Eigen::Matrix2i quarter_rotation(int k) {
+  switch (((k % 4) + 4) % 4) {
+    case 0: return Eigen::Matrix2i::Identity();
+    case 1: return (Eigen::Matrix2i() << 0, -1, 1, 0).finished();
+    case 2: return -Eigen::Matrix2i::Identity();
+    default: return (Eigen::Matrix2i() << 0, 1, -1, 0).finished();
+  }
+}
+
+/// The integer lattice offsets of the position field on the edges of a
+/// triangle mesh, with the cross field combed (a spanning tree of edges gets the
+/// identity matching) so that face sums are sums of rotated integer vectors.
+/// Edge e = (a, b), a < b: `offset[e]` is t_ab in a's lattice coordinates,
+/// `rotation[e]` k with (b's coordinates) -> (a's) = R^k.
+struct Integer_lattice {
+  std::vector<Eigen::Vector3d> cross;        // combed, one g-unit vector per vertex
+  std::vector<Lattice_frame> frames;
+  std::vector<std::array<std::uint32_t, 2>> edge_vertices;
+  std::vector<int> rotation;
+  std::vector<Eigen::Vector2i> offset;
+  std::vector<Eigen::Vector2d> continuous;   // t_ab before rounding
+  std::vector<char> feature;                 // boundary or crease edge
+  std::vector<std::array<std::uint32_t, 3>> face_edges;  // edge of slot k: t[k] -> t[k+1]
+  std::vector<char> cross_singular;
+
+  /// Map of slot k of face f: its contribution to the face sum (in the
+  /// coordinates of the face's first vertex) is A t_e.
+  Eigen::Matrix2i slot_map(const std::vector<std::array<std::uint32_t, 3>>& triangles, std::size_t f, int k) const {
+    const auto& t = triangles[f];
+    const std::uint32_t e = face_edges[f][k], x = t[k];
+    const Eigen::Matrix2i s = edge_vertices[e][0] == x ? Eigen::Matrix2i::Identity()
+                                                       : Eigen::Matrix2i(-quarter_rotation(-rotation[e]));
+    return quarter_rotation(k == 0 ? 0 : to_first(t[0], x)) * s;
+  }
+  /// Rotation from x's coordinates to v0's, along the face edge between them.
+  int to_first(std::uint32_t v0, std::uint32_t x) const {
+    const std::uint32_t e = edge_between(v0, x);
+    return edge_vertices[e][0] == v0 ? rotation[e] : -rotation[e];
+  }
+  std::uint32_t edge_between(std::uint32_t a, std::uint32_t b) const {
+    const auto key = std::minmax(a, b);
+    for (std::size_t k = vertex_edge_offsets[key.first]; k < vertex_edge_offsets[key.first + 1]; ++k)
+      if (edge_vertices[vertex_edges[k]][1] == key.second) return vertex_edges[k];
+    return std::uint32_t(-1);
+  }
+  Eigen::Vector2i residual(const std::vector<std::array<std::uint32_t, 3>>& triangles, std::size_t f) const {
+    Eigen::Vector2i r = Eigen::Vector2i::Zero();
+    for (int k = 0; k < 3; ++k) r += slot_map(triangles, f, k) * offset[face_edges[f][k]];
+    return r;
+  }
+  /// Signed doubled area of face f's integer triangle (in its first vertex's coordinates).
+  int integer_area(const std::vector<std::array<std::uint32_t, 3>>& triangles, std::size_t f) const {
+    const Eigen::Vector2i u = slot_map(triangles, f, 0) * offset[face_edges[f][0]];
+    const Eigen::Vector2i w = -(slot_map(triangles, f, 2) * offset[face_edges[f][2]]);
+    return u.x() * w.y() - u.y() * w.x();
+  }
+
+  std::vector<std::size_t> vertex_edge_offsets;  // CSR: edges whose first vertex is v
+  std::vector<std::uint32_t> vertex_edges;
+};
+
+/// Rotation k (b's lattice coordinates -> a's = R^k) of the closest match of
+/// b's cross, transported into a's plane, to a's.
+inline int lattice_matching(const Lattice_frame& fa, const Lattice_frame& fb) {
+  const Eigen::Matrix3d R = rotation_between_normals(fb.normal, fa.normal);
+  Eigen::Matrix2d M;
+  M << fa.coordinates(R * fb.basis.col(0)), fa.coordinates(R * fb.basis.col(1));
+  int best = 0;
+  double best_score = -1e300;
+  for (int k = 0; k < 4; ++k) {
+    const double score = (quarter_rotation(k).cast<double>().array() * M.array()).sum();
+    if (score > best_score) { best_score = score; best = k; }
+  }
+  return best;
+}
+
+template <typename Domain>
+Integer_lattice build_integer_lattice(const Domain& d, const Hierarchy_level& finest, std::vector<Eigen::Vector3d> cross,
+                                      const std::vector<Eigen::Vector3d>& q, double h, Integer_parametrization_report& report) {
+  const std::size_t nv = d.number_of_vertices(), nf = d.number_of_faces();
+  Integer_lattice L;
+  // Edges, sorted by (a, b): deterministic ids.
+  std::vector<std::array<std::uint32_t, 4>> half;  // a, b, face, slot
+  half.reserve(3 * nf);
+  for (std::size_t f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      const auto key = std::minmax(d.triangles[f][k], d.triangles[f][(k + 1) % 3]);
+      half.push_back({key.first, key.second, std::uint32_t(f), std::uint32_t(k)});
+    }
+  std::sort(half.begin(), half.end());
+  L.face_edges.assign(nf, {0u, 0u, 0u});
+  L.feature.clear();
+  for (std::size_t i = 0; i < half.size(); ++i) {
+    if (i == 0 || half[i][0] != half[i - 1][0] || half[i][1] != half[i - 1][1]) {
+      L.edge_vertices.push_back({half[i][0], half[i][1]});
+      L.feature.push_back(0);
+    }
+    const std::uint32_t e = std::uint32_t(L.edge_vertices.size() - 1);
+    L.face_edges[half[i][2]][half[i][3]] = e;
+    if (d.is_feature_edge(half[i][2], int(half[i][3]))) L.feature[e] = 1;
+  }
+  const std::size_t ne = L.edge_vertices.size();
+  L.vertex_edge_offsets.assign(nv + 1, 0);
+  for (const auto& ev : L.edge_vertices) ++L.vertex_edge_offsets[ev[0] + 1];
+  for (std::size_t v = 0; v < nv; ++v) L.vertex_edge_offsets[v + 1] += L.vertex_edge_offsets[v];
+  L.vertex_edges.resize(ne);
+  {
+    std::vector<std::size_t> fill(L.vertex_edge_offsets.begin(), L.vertex_edge_offsets.end() - 1);
+    for (std::uint32_t e = 0; e < ne; ++e) L.vertex_edges[fill[L.edge_vertices[e][0]]++] = e;
+  }
+
+  // Comb: breadth first over vertices, each new vertex takes the member of
+  // its cross that matches its parent's, so tree edges get the identity.
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> adj(nv);  // neighbour, edge
+  for (std::uint32_t e = 0; e < ne; ++e) {
+    adj[L.edge_vertices[e][0]].push_back({L.edge_vertices[e][1], e});
+    adj[L.edge_vertices[e][1]].push_back({L.edge_vertices[e][0], e});
+  }
+  L.frames = lattice_frames(finest, cross, h);
+  std::vector<char> seen(nv, 0);
+  std::vector<std::uint32_t> queue;
+  for (std::uint32_t root = 0; root < nv; ++root) {
+    if (seen[root]) continue;
+    seen[root] = 1;
+    queue.assign(1, root);
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const std::uint32_t i = queue[head];
+      for (const auto& [j, e] : adj[i]) {
+        if (seen[j]) continue;
+        seen[j] = 1;
+        // R^k maps j's coordinates to i's; j's member c = -k makes it the identity.
+        const int k = lattice_matching(L.frames[i], L.frames[j]);
+        const Rosy_vertex rv = rosy_vertex(finest.normal[j], finest.metric[j]);
+        for (int c = 0; c < ((4 - k) % 4); ++c) cross[j] = quarter_turn(rv, cross[j]);
+        L.frames[j] = lattice_frame(finest, j, cross[j], h);
+        queue.push_back(j);
+      }
+    }
+  }
+  L.cross = std::move(cross);
+
+  L.rotation.resize(ne);
+  L.offset.resize(ne);
+  L.continuous.resize(ne);
+  for (std::uint32_t e = 0; e < ne; ++e) {
+    const std::uint32_t a = L.edge_vertices[e][0], b = L.edge_vertices[e][1];
+    L.rotation[e] = lattice_matching(L.frames[a], L.frames[b]);
+    if (L.rotation[e] != 0) ++report.combed_rotations;
+    L.continuous[e] = L.frames[a].coordinates(L.frames[a].project(q[b]) - q[a]);
+    L.offset[e] = Eigen::Vector2i(int(std::lround(L.continuous[e].x())), int(std::lround(L.continuous[e].y())));
+  }
+  L.cross_singular.assign(nf, 0);
+  for (std::size_t f = 0; f < nf; ++f) {
+    const auto& t = d.triangles[f];
+    const int s = L.to_first(t[0], t[1]) + L.to_first(t[1], t[2]) + L.to_first(t[2], t[0]);
+    if (((s % 4) + 4) % 4 != 0 || d.degenerate[f]) { L.cross_singular[f] = 1; ++report.cross_singular_faces; }
+  }
+  return L;
+}
+
+/// Faces (not cross-singular) around which the integer offsets do not sum to zero.
+template <typename Domain>
+std::vector<std::size_t> position_singular_faces(const Domain& d, const Integer_lattice& L) {
+  std::vector<std::size_t> faces;
+  for (std::size_t f = 0; f < d.number_of_faces(); ++f)
+    if (!L.cross_singular[f] && L.residual(d.triangles, f) != Eigen::Vector2i::Zero()) faces.push_back(f);
+  return faces;
+}
+
+} // namespace internal
+
+} // namespace Deformation_aware_quad_meshing
+} // namespace CGAL
+
+#endif

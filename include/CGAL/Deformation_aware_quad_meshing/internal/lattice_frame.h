@@ -1,0 +1,64 @@
+// Copyright (c) 2026 DAQM contributors. Header-only, C++17.
+#ifndef CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTERNAL_LATTICE_FRAME_H
+#define CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTERNAL_LATTICE_FRAME_H
+
+#include <CGAL/Deformation_aware_quad_meshing/rosy_field.h>
+
+namespace CGAL {
+namespace Deformation_aware_quad_meshing {
+namespace internal {
+
+/// The local lattice of vertex i: q + h (a o + b R_g(o, 1)), a, b integers,
+/// spanned by the g-cross (section 6.1: T_g is an oblique lattice in world space).
+struct Lattice_frame {
+  Eigen::Vector3d origin, normal;
+  Eigen::Matrix<double, 3, 2> basis;      // h o, h o_perp (world)
+  Eigen::Matrix<double, 2, 3> inverse;    // lattice coordinates of a tangent vector
+
+  Lattice_frame(const Eigen::Vector3d& p, const Eigen::Vector3d& n, const Eigen::Vector3d& o,
+                const Eigen::Vector3d& o_perp, double h) : origin(p), normal(n) {
+    basis << h * o, h * o_perp;
+    const Tangent_frame f = vertex_tangent_frame(n);
+    Eigen::Matrix2d local;
+    local << f.local(Eigen::Vector3d(basis.col(0))), f.local(Eigen::Vector3d(basis.col(1)));
+    inverse = local.inverse() * f.basis().transpose();
+  }
+  Eigen::Vector3d project(const Eigen::Vector3d& x) const { return x - normal.dot(x - origin) * normal; }
+  /// Integer lattice translation taking `from` closest to `to`. In lattice
+  /// coordinates the g-orthonormal lattice is square, so rounding them is the
+  /// nearest point in the metric norm.
+  Eigen::Vector3d translation(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
+    const Eigen::Vector2d c = inverse * (to - from);
+    return basis * Eigen::Vector2d(std::round(c.x()), std::round(c.y()));
+  }
+  Eigen::Vector2d coordinates(const Eigen::Vector3d& d) const { return inverse * d; }
+  /// Integer lattice offset from this vertex's lattice point q to another
+  /// lattice point seen in this plane.
+  Eigen::Vector2i offset(const Eigen::Vector3d& q, const Eigen::Vector3d& other) const {
+    const Eigen::Vector2d c = inverse * (project(other) - q);
+    return {int(std::lround(c.x())), int(std::lround(c.y()))};
+  }
+};
+
+/// Whether the boundary tangents at a vertex make a corner (the position is then pinned).
+inline bool is_corner(const Boundary_tangents& t) { return is_line_corner(t[0], t[1]); }
+
+/// The local lattice of vertex i of a level for its cross representative o.
+inline Lattice_frame lattice_frame(const Hierarchy_level& l, std::size_t i, const Eigen::Vector3d& o, double h) {
+  return Lattice_frame(l.position[i], l.normal[i], o, quarter_turn(rosy_vertex(l.normal[i], l.metric[i]), o), h);
+}
+
+/// Lattice frames of a level: the local lattice of every vertex.
+inline std::vector<Lattice_frame> lattice_frames(const Hierarchy_level& l, const std::vector<Eigen::Vector3d>& cross,
+                                                 double h) {
+  std::vector<Lattice_frame> frames;
+  frames.reserve(l.size());
+  for (std::size_t i = 0; i < l.size(); ++i) frames.push_back(lattice_frame(l, i, cross[i], h));
+  return frames;
+}
+
+} // namespace internal
+} // namespace Deformation_aware_quad_meshing
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,37 @@
+// The one call of the whole pipeline from the command-line options, shared by
+// `daqm remesh` and `daqm fields` so that both show the same fields.
+#ifndef DAQM_TOOLS_PIPELINE_H
+#define DAQM_TOOLS_PIPELINE_H
+
+#include "commands.h"
+
+#include <CGAL/Deformation_aware_quad_meshing/quadrangulate_poses.h>
+#include <CGAL/Deformation_aware_quad_meshing/runtime_selection.h>
+
+#include <functional>
+
+namespace daqm_tool {
+
+template <typename Mesh, typename PoseRange>
+auto run_pipeline(const Pipeline_options& o, const Mesh& reference, const PoseRange& poses, Mesh& quad,
+                  bool quad_dominant, bool store_fields, Progress_line& progress) {
+  namespace DAQM = CGAL::Deformation_aware_quad_meshing;
+  return DAQM::quadrangulate_poses(
+      reference, poses, quad,
+      DAQM::parameters::pose_metric(DAQM::Any_pose_metric(o.metric),
+      DAQM::parameters::extremal_combiner(DAQM::Any_combiner(o.combine),
+      DAQM::parameters::orientation_guidance(DAQM::Any_guidance(o.guidance),
+      DAQM::parameters::number_of_output_faces(o.faces,
+      DAQM::parameters::quad_dominant(quad_dominant,
+      DAQM::parameters::store_fields(store_fields,
+      DAQM::parameters::crease_angle(o.crease,
+      DAQM::parameters::guidance_salient_threshold(o.salient,
+      DAQM::parameters::guidance_weight(o.guidance_weight,
+      DAQM::parameters::number_of_threads(o.threads,
+      DAQM::parameters::progress_callback(DAQM::Progress_callback(std::ref(progress)),
+      CGAL::parameters::random_seed(o.seed).number_of_iterations(o.iterations)))))))))))));
+}
+
+} // namespace daqm_tool
+
+#endif
