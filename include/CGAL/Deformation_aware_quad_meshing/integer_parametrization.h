@@ -55,7 +55,7 @@ void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrizati
     const Eigen::Vector2d next = now + delta.cast<double>();
     double cost = std::max(next.squaredNorm() - now.squaredNorm(), 0.) + 0.1;
     L.offset[e] += delta;
-    if ((L.offset[e]).cwiseAbs().maxCoeff() > 1) cost += 4.;
+    if ((L.offset[e]).cwiseAbs().maxCoeff() > 1) cost += 20.;
     if (!L.cross_singular[f] && L.integer_area(T, f) < 0) cost += 4.;
     if (g >= 0 && !L.cross_singular[std::size_t(g)] && L.integer_area(T, std::size_t(g)) < 0) cost += 4.;
     L.offset[e] -= delta;

@@ -24,7 +24,7 @@ struct Quadrangulation_report {
   Position_field_report position_field;
   Integer_parametrization_report integer_parametrization;
   Extraction_report extraction;
-  int refinement_levels = 0;      ///< 1-to-4 midpoint subdivisions of the reference before the fields
+  int refinement_levels = 0;      ///< bisection passes over the reference before the fields (edges to one cell)
   std::size_t field_vertices = 0; ///< vertices the fields were solved on
   int sizing_attempts = 0;        ///< position-field solves to hit the face count
   std::size_t target_faces = 0, faces = 0;
@@ -51,30 +51,6 @@ struct Quadrangulation {
   Quadrangulation_report report;
   Quadrangulation_fields fields;  ///< empty unless `store_fields(true)`
 };
-
-namespace internal {
-
-/// Refinement levels so that the mean edge length in the metric is at most a
-/// third of the lattice scale h: every lattice cell then holds several
-/// reference vertices, which the clustering extraction needs.
-template <typename Domain>
-int refinement_levels(const Domain& d, const std::vector<Eigen::Matrix3d>& metric, double h, std::size_t max_faces) {
-  double sum = 0.;
-  std::size_t n = 0;
-  for (std::size_t f = 0; f < d.number_of_faces(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d e = d.reference_points[d.triangles[f][(k + 1) % 3]] - d.reference_points[d.triangles[f][k]];
-      const double l2 = e.dot(metric[f] * e);
-      if (std::isfinite(l2) && l2 > 0.) { sum += std::sqrt(l2); ++n; }
-    }
-  const double mean = n ? sum / double(n) : 0.;
-  int levels = 0;
-  for (std::size_t faces = d.number_of_faces(); mean / double(1 << levels) > h / 3. && faces * 4 <= max_faces; faces *= 4)
-    ++levels;
-  return levels;
-}
-
-} // namespace internal
 
 /// \ingroup PkgDAQMRef
 /// The whole pipeline of the paper: the pose metrics of `poses` (a PoseRange
@@ -133,9 +109,16 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   if (!(g_area > 0.)) throw Input_error("quadrangulate_poses: the reference mesh has no area in the metric");
   // One quad per lattice cell.
   double h = std::sqrt(g_area / target);
-  report.refinement_levels = internal::refinement_levels(domain, metric_of, h, std::size_t(1) << 24);
+  // Every edge at most one lattice cell long in the metric: the position field
+  // then resolves every cell (no offset beyond one step), while a cell holds
+  // only a few vertices, so that rounding noise at cell borders cannot cut a
+  // cell into islands. Measured at 4000 quads (irregular vertices): uniform
+  // 1-to-4 refinement to a third of a cell, cheburashka 592; edges to half a
+  // cell, cheburashka 465, cat 770; to one cell, cheburashka 264, cat 443,
+  // samba 281, in a third of the time.
   const internal::Refined_triangles fine =
-      internal::refine_midpoint(domain.reference_points, domain.triangles, report.refinement_levels);
+      internal::refine_long_edges(domain.reference_points, domain.triangles, metric_of, h, std::size_t(1) << 24);
+  report.refinement_levels = fine.passes;
   const internal::Work_mesh fine_mesh = internal::make_work_mesh(fine.points, fine.triangles, [&](std::size_t f) {
     return "quadrangulate_poses: face " + std::to_string(fine.parent[f]);
   });
@@ -172,6 +155,7 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     internal::Integer_lattice lattice =
         internal::build_integer_lattice(problem.domain, problem.levels[0], cross, q, h, integer);
     position.singular_faces = internal::position_singular_faces(problem.domain, lattice);
+    if (std::getenv("DAQM_DEBUG")) for (std::size_t f = 0; f < lattice.cross_singular.size(); ++f) if (lattice.cross_singular[f]) { auto p = problem.domain.reference_points[problem.domain.triangles[f][0]]; std::fprintf(stderr, "SINGULAR %g %g %g\n", p.x(), p.y(), p.z()); }
     internal::cancel_residuals(problem.domain, lattice, integer);
     internal::remove_flips(problem.domain, lattice, integer);
     internal::count_lattice_defects(problem.domain, lattice, integer);
