@@ -91,6 +91,24 @@ inline Mesh make_cylinder(double r, double h, int around, int along) {
 }
 
 /// The pose x -> f(x) of every vertex of the mesh.
+/// Torus of radii R, r around the z axis.
+inline Mesh make_torus(double R, double r, int around, int tube) {
+  Mesh m;
+  const double pi = 3.14159265358979323846;
+  for (int j = 0; j < around; ++j)
+    for (int i = 0; i < tube; ++i) {
+      const double a = 2. * pi * j / around, b = 2. * pi * i / tube;
+      m.add_vertex(Point((R + r * std::cos(b)) * std::cos(a), (R + r * std::cos(b)) * std::sin(a), r * std::sin(b)));
+    }
+  auto v = [&](int i, int j) { return Vertex(std::uint32_t((j % around) * tube + (i % tube))); };
+  for (int j = 0; j < around; ++j)
+    for (int i = 0; i < tube; ++i) {
+      m.add_face(v(i, j), v(i + 1, j), v(i + 1, j + 1));
+      m.add_face(v(i, j), v(i + 1, j + 1), v(i, j + 1));
+    }
+  return m;
+}
+
 inline std::vector<Point> deformed(const Mesh& m, const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& f) {
   std::vector<Point> p(m.number_of_vertices());
   for (auto v : m.vertices()) p[std::size_t(v)] = pt(f(eig(m.point(v))));

@@ -19,24 +19,6 @@ Topology topology(const Mesh& m) {
   return t;
 }
 
-/// Torus of radii R, r around the z axis.
-Mesh make_torus(double R, double r, int around, int tube) {
-  Mesh m;
-  const double pi = 3.14159265358979323846;
-  for (int j = 0; j < around; ++j)
-    for (int i = 0; i < tube; ++i) {
-      const double a = 2. * pi * j / around, b = 2. * pi * i / tube;
-      m.add_vertex(Point((R + r * std::cos(b)) * std::cos(a), (R + r * std::cos(b)) * std::sin(a), r * std::sin(b)));
-    }
-  auto v = [&](int i, int j) { return Vertex(std::uint32_t((j % around) * tube + (i % tube))); };
-  for (int j = 0; j < around; ++j)
-    for (int i = 0; i < tube; ++i) {
-      m.add_face(v(i, j), v(i + 1, j), v(i + 1, j + 1));
-      m.add_face(v(i, j), v(i + 1, j + 1), v(i, j + 1));
-    }
-  return m;
-}
-
 const auto static_options = [](double faces) {
   return DAQM::parameters::number_of_output_faces(
       faces, DAQM::parameters::extremal_combiner(DAQM::Reference_combiner(),

@@ -129,10 +129,30 @@ public:
     return e;
   }
 
+  /// The coarsest level's start: with seed 0 every cross is one world
+  /// direction projected into its plane (the longest axis of the mesh's
+  /// bounding box; where it is normal to the plane, the next one), a smooth
+  /// start that random angles are not (on the open `cylinder` set random
+  /// starts were left with 2 to 14 singularities, depending on the seed);
+  /// other seeds start at random angles.
   void init() {
+    state.resize(m_l.size());
+    if (m_seed == 0) {
+      Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+      for (const Eigen::Vector3d& p : m_l.position) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+      int axis[3] = {0, 1, 2};
+      const Eigen::Vector3d extent = hi - lo;
+      std::sort(axis, axis + 3, [&](int a, int b) { return extent[a] > extent[b] || (extent[a] == extent[b] && a < b); });
+      for (std::size_t i = 0; i < m_l.size(); ++i) {
+        const Eigen::Vector3d& n = m_l.normal[i];
+        Eigen::Vector3d d = Eigen::Vector3d::Unit(axis[0]);
+        if ((d - d.dot(n) * n).squaredNorm() < 0.1) d = Eigen::Vector3d::Unit(axis[1]);
+        state[i] = from_whitened(m_v[i], std::arg(whitened(m_v[i], d - d.dot(n) * n)));
+      }
+      return;
+    }
     std::mt19937_64 rng(m_seed);
     std::uniform_real_distribution<double> angle(0., 6.283185307179586);
-    state.resize(m_l.size());
     for (std::size_t i = 0; i < m_l.size(); ++i) state[i] = from_whitened(m_v[i], angle(rng));
   }
   /// From the coarser level's solution: project the parent's vector into this plane, g-normalise.

@@ -30,7 +30,8 @@ struct Refined_triangles {
 /// (`metric[parent]`, world tensors), longest first, until none is left or
 /// the triangle count would pass `max_triangles`. An edge is split with both
 /// its triangles (each into two, by the line to its opposite vertex), so the
-/// mesh stays conforming; a triangle is split at most once per pass. Only
+/// mesh stays conforming; a triangle is split at most once per pass, on its
+/// longest edge. Only
 /// long edges are split: meshes of very uneven density (a few triangles 50
 /// times longer than the median, as in the cat) are evened out without
 /// multiplying the dense parts.
@@ -58,15 +59,33 @@ inline Refined_triangles refine_long_edges(const std::vector<Eigen::Vector3d>& p
                                              std::array<std::int64_t, 4>{std::int64_t(t), k, -1, -1});
         if (!fresh) { it->second[2] = std::int64_t(t); it->second[3] = k; }
       }
-    std::vector<std::pair<double, std::uint64_t>> long_edges;
-    for (const auto& [k, e] : edges) {
+    // Each triangle is split on its longest edge only (Rivara's bisection),
+    // so triangles keep their shape: an edge is split when it is the longest
+    // of both its triangles; others wait until their neighbours are split.
+    auto edge_length = [&](const std::array<std::int64_t, 4>& e) {
       const std::size_t t = std::size_t(e[0]);
       const std::uint32_t a = r.triangles[t][std::size_t(e[1])], b = r.triangles[t][(std::size_t(e[1]) + 1) % 3];
       double l = metric_length(a, b, t);
       if (e[2] >= 0) l = std::max(l, metric_length(a, b, std::size_t(e[2])));
-      if (l > max_length) long_edges.push_back({l, k});
+      return l;
+    };
+    std::vector<std::pair<double, std::uint64_t>> longest(r.triangles.size(), {-1., 0});
+    for (const auto& [k, e] : edges) {
+      const std::pair<double, std::uint64_t> here(edge_length(e), k);
+      for (int s = 0; s < 2; ++s)
+        if (e[2 * s] >= 0) longest[std::size_t(e[2 * s])] = std::max(longest[std::size_t(e[2 * s])], here);
     }
-    if (long_edges.empty() || r.triangles.size() + 2 * long_edges.size() > max_triangles) break;
+    std::vector<std::pair<double, std::uint64_t>> long_edges;
+    bool any_long = false;
+    for (const auto& [k, e] : edges) {
+      const double l = edge_length(e);
+      if (!(l > max_length)) continue;
+      any_long = true;
+      if (longest[std::size_t(e[0])].second == k && (e[2] < 0 || longest[std::size_t(e[2])].second == k))
+        long_edges.push_back({l, k});
+    }
+    if (!any_long) break;
+    if (r.triangles.size() + 2 * long_edges.size() > max_triangles) break;
     std::sort(long_edges.begin(), long_edges.end(), [](const auto& x, const auto& y) {
       return x.first > y.first || (x.first == y.first && x.second < y.second);
     });

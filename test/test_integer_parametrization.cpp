@@ -1,0 +1,171 @@
+// Integer-consistent parametrization: face sums of the lattice offsets, the
+// rotation-aware flow that zeroes them, flip removal, and what the extraction
+// makes of them (regular quads).
+#include "test_meshes.h"
+
+#include <CGAL/Deformation_aware_quad_meshing/quadrangulate_poses.h>
+
+using namespace daqm_test;
+
+namespace {
+
+using Problem = DAQM::internal::Field_problem<Mesh>;
+
+/// A plane of n x n cells of size 1/n with the identity metric, a constant
+/// cross along x and lattice points exactly on a lattice of step h: every
+/// offset is known, every face sums to zero.
+struct Plane_lattice {
+  Mesh mesh;
+  Face_maps maps;
+  std::unique_ptr<Problem> problem;
+  DAQM::internal::Integer_lattice lattice;
+  DAQM::Integer_parametrization_report report;
+  double h = 0.;
+
+  Plane_lattice(int n, double h_) : mesh(make_plane(n)), maps(mesh), h(h_) {
+    for (Face f : mesh.faces()) maps.metric[f] = Eigen::Vector3d(1., 1., 0.).asDiagonal();
+    problem = std::make_unique<Problem>(mesh, mesh.points(), maps.metric, maps.guidance);
+    const std::size_t nv = problem->domain.number_of_vertices();
+    std::vector<Eigen::Vector3d> cross(nv, Eigen::Vector3d::UnitX()), q(nv);
+    for (std::size_t v = 0; v < nv; ++v) {
+      const Eigen::Vector3d p = problem->domain.reference_points[v];
+      q[v] = Eigen::Vector3d(h * std::round(p.x() / h), h * std::round(p.y() / h), 0.);
+    }
+    lattice = DAQM::internal::build_integer_lattice(problem->domain, problem->levels[0], cross, q, h, report);
+  }
+  std::size_t singular_faces() const { return DAQM::internal::position_singular_faces(problem->domain, lattice).size(); }
+};
+
+const auto static_options = [](double faces) {
+  return DAQM::parameters::number_of_output_faces(
+      faces, DAQM::parameters::extremal_combiner(DAQM::Reference_combiner(),
+                                                 DAQM::parameters::orientation_guidance(DAQM::No_guidance())));
+};
+
+std::size_t irregular_interior_vertices(const Mesh& m) {
+  std::size_t n = 0;
+  for (Vertex v : m.vertices()) n += !m.is_border(v) && CGAL::degree(v, m) != 4;
+  return n;
+}
+
+} // namespace
+
+TEST(IntegerParametrization, ExactLatticeHasTheRoundedOffsetsAndNoSingularity) {
+  Plane_lattice p(20, 0.1);
+  const auto& L = p.lattice;
+  EXPECT_EQ(p.report.cross_singular_faces, 0u);
+  EXPECT_EQ(p.report.combed_rotations, 0u);
+  for (std::size_t e = 0; e < L.edge_vertices.size(); ++e) {
+    const Eigen::Vector3d a = p.problem->domain.reference_points[L.edge_vertices[e][0]];
+    const Eigen::Vector3d b = p.problem->domain.reference_points[L.edge_vertices[e][1]];
+    const Eigen::Vector2i expected(int(std::lround(b.x() / p.h) - std::lround(a.x() / p.h)),
+                                   int(std::lround(b.y() / p.h) - std::lround(a.y() / p.h)));
+    ASSERT_EQ(L.offset[e], expected) << "edge " << e;
+    EXPECT_EQ(L.rotation[e], 0);
+  }
+  EXPECT_EQ(p.singular_faces(), 0u);
+}
+
+TEST(IntegerParametrization, OneWrongOffsetMakesADipoleThatTheFlowCancelsWithOneChange) {
+  Plane_lattice p(20, 0.1);
+  // An interior edge changed by one cell: its two faces sum to +-1 unit.
+  std::size_t interior = 0;
+  for (std::size_t e = 0; e < p.lattice.edge_vertices.size(); ++e) {
+    const Eigen::Vector3d a = p.problem->domain.reference_points[p.lattice.edge_vertices[e][0]];
+    if (!p.lattice.feature[e] && std::abs(a.x() - 0.5) < 0.05 && std::abs(a.y() - 0.5) < 0.05) { interior = e; break; }
+  }
+  const Eigen::Vector2i original = p.lattice.offset[interior];
+  p.lattice.offset[interior] += Eigen::Vector2i(1, 0);
+  EXPECT_EQ(p.singular_faces(), 2u);
+  DAQM::Integer_parametrization_report r;
+  DAQM::internal::cancel_residuals(p.problem->domain, p.lattice, r);
+  EXPECT_EQ(r.position_singularities_before, 2u);
+  EXPECT_EQ(p.singular_faces(), 0u);
+  EXPECT_EQ(r.unit_moves, 1u);
+  EXPECT_EQ(r.edge_changes, 1u);  // the cheapest correction undoes the change
+  EXPECT_EQ(p.lattice.offset[interior], original);
+}
+
+TEST(IntegerParametrization, VertexMovesKeepEveryFaceSumAndRemoveAFlip) {
+  Plane_lattice p(20, 0.1);
+  // Move one interior vertex two cells along x: the sums stay zero (a move is
+  // a gradient), but its triangles fold over; remove_flips moves it back.
+  const auto& d = p.problem->domain;
+  std::uint32_t v = 0;
+  for (std::uint32_t i = 0; i < d.number_of_vertices(); ++i)
+    if ((d.reference_points[i] - Eigen::Vector3d(0.5, 0.5, 0.)).norm() < 1e-9) v = i;
+  for (std::size_t e = 0; e < p.lattice.edge_vertices.size(); ++e) {
+    const auto& ev = p.lattice.edge_vertices[e];
+    if (ev[0] == v) p.lattice.offset[e] -= Eigen::Vector2i(2, 0);
+    if (ev[1] == v) p.lattice.offset[e] += Eigen::Vector2i(2, 0);
+  }
+  EXPECT_EQ(p.singular_faces(), 0u);
+  DAQM::Integer_parametrization_report r;
+  DAQM::internal::count_lattice_defects(d, p.lattice, r);
+  EXPECT_GT(r.flipped_faces + r.long_edges, 0u);
+  DAQM::internal::remove_flips(d, p.lattice, r);
+  DAQM::internal::count_lattice_defects(d, p.lattice, r);
+  EXPECT_EQ(r.flipped_faces, 0u);
+  EXPECT_EQ(r.long_edges, 0u);
+  EXPECT_EQ(p.singular_faces(), 0u);
+}
+
+TEST(IntegerParametrization, NoPositionSingularityLeftOnSphereTorusAndOpenCylinder) {
+  const Mesh meshes[3] = {make_sphere(1., 4), make_torus(1., 0.4, 60, 24), make_cylinder(0.5, 2., 48, 48)};
+  const char* names[3] = {"sphere", "torus", "open cylinder"};
+  for (int k = 0; k < 3; ++k) {
+    const Poses poses(meshes[k]);
+    Mesh quad;
+    const auto r = DAQM::quadrangulate_poses(poses.reference_mesh(), poses, quad, static_options(800));
+    const auto& ip = r.report.integer_parametrization;
+    EXPECT_EQ(ip.position_singularities_after, 0u) << names[k] << " (before: " << ip.position_singularities_before << ")";
+    EXPECT_EQ(ip.unresolved_units, 0u) << names[k];
+    EXPECT_EQ(r.report.extraction.triangles + r.report.extraction.other_faces, 0u) << names[k];
+    EXPECT_EQ(count_mesh_elements(quad).quads, quad.number_of_faces()) << names[k];
+  }
+}
+
+TEST(IntegerParametrization, TorusIsAlmostAllRegular) {
+  const Poses poses(make_torus(1., 0.4, 90, 36));
+  Mesh quad;
+  DAQM::quadrangulate_poses(poses.reference_mesh(), poses, quad, static_options(1500));
+  const std::size_t irregular = irregular_interior_vertices(quad);
+  EXPECT_LE(double(irregular), 0.05 * double(quad.number_of_vertices())) << irregular << " of " << quad.number_of_vertices();
+}
+
+TEST(IntegerParametrization, SharedSetsHaveNoPositionSingularityAndFewIrregularVertices) {
+  const std::string dir = shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
+  for (const std::string set : {"cube", "cylinder", "cheburashka", "cat-poses", "lion-poses", "horse-gallop", "samba"}) {
+    if (!std::filesystem::is_directory(dir + "/" + set)) continue;
+    const Poses poses = DAQM::read_pose_set({dir + "/" + set + "/0000.obj"});
+    Mesh quad;
+    const auto r = DAQM::quadrangulate_poses(
+        poses.reference_mesh(), poses, quad,
+        DAQM::parameters::number_of_output_faces(3000., DAQM::parameters::extremal_combiner(DAQM::Reference_combiner())));
+    const auto& ip = r.report.integer_parametrization;
+    EXPECT_EQ(ip.position_singularities_after, 0u) << set << " (before: " << ip.position_singularities_before << ")";
+    const std::size_t irregular = irregular_interior_vertices(quad);
+    EXPECT_LT(double(irregular), 0.10 * double(quad.number_of_vertices()))
+        << set << ": " << irregular << " of " << quad.number_of_vertices();
+  }
+}
+
+TEST(CrossField, SalientGuidanceAddsAtMostHalfTheSingularitiesOfNoGuidance) {
+  const std::string dir = shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
+  for (const std::string set : {"cube", "cylinder", "cheburashka", "cat-poses", "lion-poses", "horse-gallop", "samba"}) {
+    if (!std::filesystem::is_directory(dir + "/" + set)) continue;
+    const Poses poses = DAQM::read_pose_set({dir + "/" + set + "/0000.obj"});
+    std::size_t count[2];
+    for (int guided = 0; guided < 2; ++guided) {
+      Mesh quad;
+      const auto common = DAQM::parameters::number_of_output_faces(3000., DAQM::parameters::extremal_combiner(DAQM::Reference_combiner()));
+      const auto r = guided ? DAQM::quadrangulate_poses(poses.reference_mesh(), poses, quad, common)
+                            : DAQM::quadrangulate_poses(poses.reference_mesh(), poses, quad,
+                                                        DAQM::parameters::orientation_guidance(DAQM::No_guidance(), common));
+      count[guided] = r.report.cross_field.singularities.size();
+    }
+    EXPECT_LE(double(count[1]), 1.5 * double(count[0]) + 2.) << set << ": curvature " << count[1] << ", none " << count[0];
+  }
+}
