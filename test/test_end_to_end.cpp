@@ -59,13 +59,19 @@ TEST_P(Shared_sets, ExtremalMetricsDominateEveryPose) {
   // Curvature metric and guidance run on real data too.
   DAQM::Exact_maximum_combiner exact;
   DAQM::compute_deformation_metric(mesh, poses, DAQM::Shape_operator_metric(), exact, DAQM::Curvature_guidance(),
-                                   maps.metric, maps.guidance);
+                                   maps.metric, maps.guidance, DAQM::parameters::guidance_salient_threshold(0.2));
   std::size_t guided = 0;
   for (Face f : mesh.faces()) {
     ASSERT_TRUE(maps.metric[f].allFinite());
+    ASSERT_GE(maps.guidance[f].weight, 0.);
+    ASSERT_LE(maps.guidance[f].weight, 1. + 1e-12);  // a mean of unit 4-RoSy vectors
     guided += maps.guidance[f].weight > 0.;
   }
-  EXPECT_GT(guided, mesh.number_of_faces() / 2);
+  // Salient on the box's edges, not on its flat sides.
+  if (std::string(GetParam()) == "cube") {
+    EXPECT_GT(guided, 0u);
+    EXPECT_LT(guided, mesh.number_of_faces() / 2);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Data, Shared_sets, ::testing::Values("cube", "cylinder"));

@@ -145,8 +145,14 @@ TEST(MetricPolicies, ShapeOperatorMetricsOnACylinder) {
   Face_maps maps(mesh);
   DAQM::Reference_combiner ref;
   const double eps_rel = 0.1;
+  // Saliency of the curvature guidance: kmax / (kmax + 1 / (0.05 L)) = 0.25 on
+  // this cylinder (radius 15 % of the diagonal): below the default threshold
+  // 0.5, above 0.2.
   DAQM::compute_deformation_metric(mesh, poses, DAQM::Shape_operator_metric(eps_rel), ref, DAQM::Curvature_guidance(),
                                    maps.metric, maps.guidance);
+  for (Face f : mesh.faces()) ASSERT_EQ(maps.guidance[f].weight, 0.);
+  DAQM::compute_deformation_metric(mesh, poses, DAQM::Shape_operator_metric(eps_rel), ref, DAQM::Curvature_guidance(),
+                                   maps.metric, maps.guidance, DAQM::parameters::guidance_salient_threshold(0.2));
   const double L = std::sqrt(9. + 8. * R * R);  // bounding-box diagonal
   for (Face f : mesh.faces()) {
     const Eigen::Vector3d c = daqm_test::eig(CGAL::centroid(mesh.point(mesh.source(mesh.halfedge(f))),
@@ -157,9 +163,9 @@ TEST(MetricPolicies, ShapeOperatorMetricsOnACylinder) {
     const Eigen::Vector3d around = axis.cross(maps.frame[f].n).normalized();
     EXPECT_NEAR(around.dot(maps.metric[f] * around), 1. / R + eps_rel / L, 0.03 / R);
     EXPECT_NEAR(axis.dot(maps.metric[f] * axis), eps_rel / L, 0.02 / R);
-    // Curvature guidance: the axis (minimum curvature), with weight (1/R) L.
+    // Curvature guidance: the axis (minimum curvature), salient in the one pose: weight 1.
     EXPECT_GT(std::abs(maps.guidance[f].direction.dot(axis)), 0.99);
-    EXPECT_NEAR(maps.guidance[f].weight, L / R, 0.03 * L / R);
+    EXPECT_NEAR(maps.guidance[f].weight, 1., 1e-9);
   }
   DAQM::compute_deformation_metric(mesh, poses, DAQM::Shape_operator_squared_metric(eps_rel), ref, DAQM::No_guidance(),
                                    maps.metric, maps.guidance);
@@ -201,12 +207,16 @@ TEST(Guidance, StretchGuidanceFollowsThePrincipalStretch) {
   }), "stretch");
   Face_maps maps(mesh);
   DAQM::Average_combiner avg;
+  // Saliency of a stretch by 2: (2 - 1) / (2 + 1) = 1/3, below the default threshold.
   DAQM::compute_deformation_metric(mesh, poses, DAQM::Euclidean_metric(), avg, DAQM::Stretch_guidance(), maps.metric, maps.guidance);
+  for (Face f : mesh.faces()) EXPECT_EQ(maps.guidance[f].weight, 0.);
+  DAQM::compute_deformation_metric(mesh, poses, DAQM::Euclidean_metric(), avg, DAQM::Stretch_guidance(), maps.metric, maps.guidance,
+                                   DAQM::parameters::guidance_salient_threshold(0.3));
   for (Face f : mesh.faces()) {
     const Eigen::Vector3d d = maps.guidance[f].direction;
-    // Pose 0 contributes nothing (no stretch); pose 1: (2/1 - 1) s0 pulled back by J^-1 has length 1/2.
+    // Pose 0 is not salient (no stretch) and pose 1 counts with weight 1: their 4-RoSy mean has length 1/2.
     const double angle = std::atan2(d.y(), d.x()) - 0.4;
     EXPECT_NEAR(std::cos(4. * angle), 1., 1e-9);
-    EXPECT_NEAR(maps.guidance[f].weight, 0.5 * 0.5, 1e-9);
+    EXPECT_NEAR(maps.guidance[f].weight, 0.5, 1e-9);
   }
 }

@@ -16,6 +16,7 @@
 #include <CGAL/Deformation_aware_quad_meshing/runtime_selection.h>
 #include <CGAL/Deformation_aware_quad_meshing/rosy_field.h>
 #include <CGAL/Deformation_aware_quad_meshing/position_field.h>
+#include <CGAL/Deformation_aware_quad_meshing/integer_parametrization.h>
 #include <CGAL/Deformation_aware_quad_meshing/quad_extraction.h>
 #include <CGAL/Deformation_aware_quad_meshing/pose_transfer.h>
 #include <CGAL/Deformation_aware_quad_meshing/quadrangulate_poses.h>

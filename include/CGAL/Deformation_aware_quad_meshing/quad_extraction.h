@@ -143,9 +143,7 @@ private:
         if (!h.second) continue;
         const Edge e = CGAL::edge(h.first, m_work);
         if (m_class[e] != Lattice_edge::same_point) continue;  // merged with a lattice edge: keep it
-        if (!CGAL::Euler::does_satisfy_link_condition(e, m_work)) { ++refused;
-          if (pass >= 1 && std::getenv("DAQM_DEBUG")) { auto p = m_d.reference_points[ab[0]]; std::fprintf(stderr, "REFUSED %g %g %g\n", p.x(), p.y(), p.z()); }
-          continue; }
+        if (!CGAL::Euler::does_satisfy_link_condition(e, m_work)) { ++refused; continue; }
         const std::uint32_t s = std::uint32_t(CGAL::Euler::collapse_edge(e, m_work));
         m_parent[a] = m_parent[b] = s;
         ++done;

@@ -155,7 +155,6 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     internal::Integer_lattice lattice =
         internal::build_integer_lattice(problem.domain, problem.levels[0], cross, q, h, integer);
     position.singular_faces = internal::position_singular_faces(problem.domain, lattice);
-    if (std::getenv("DAQM_DEBUG")) for (std::size_t f = 0; f < lattice.cross_singular.size(); ++f) if (lattice.cross_singular[f]) { auto p = problem.domain.reference_points[problem.domain.triangles[f][0]]; std::fprintf(stderr, "SINGULAR %g %g %g\n", p.x(), p.y(), p.z()); }
     internal::cancel_residuals(problem.domain, lattice, integer);
     internal::remove_flips(problem.domain, lattice, integer);
     internal::count_lattice_defects(problem.domain, lattice, integer);
