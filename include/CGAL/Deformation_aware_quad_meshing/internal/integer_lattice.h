@@ -10,7 +10,8 @@ namespace CGAL {
 namespace Deformation_aware_quad_meshing {
 
 /// \ingroup PkgDAQMRef
-/// What `make_integer_consistent()` did.
+/// What the integer parametrization did (`build_integer_lattice()`, `cancel_residuals()`,
+/// `remove_flips()`, `count_lattice_defects()`).
 struct Integer_parametrization_report {
   /// Non-singular faces whose edge offsets do not sum to zero (position
   /// singularities), before and after the correction.
