@@ -29,16 +29,13 @@ void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrizati
                       std::size_t max_settled = 200000) {
   const std::size_t nf = d.number_of_faces();
   const auto& T = d.triangles;
+  const Lattice_defects before = lattice_defects(d, L);
+  report.position_singularities_before = before.position_singular;
+  report.flipped_faces_before = before.flipped;
+  report.long_edges_before = before.long_edges;
   std::vector<Eigen::Vector2i> r(nf, Eigen::Vector2i::Zero());
   for (std::size_t f = 0; f < nf; ++f)
-    if (!L.cross_singular[f]) {
-      r[f] = L.residual(T, f);
-      if (r[f] != Eigen::Vector2i::Zero()) ++report.position_singularities_before;
-    }
-  for (std::size_t f = 0; f < nf; ++f)
-    if (!L.cross_singular[f] && L.integer_area(T, f) < 0) ++report.flipped_faces_before;
-  for (const Eigen::Vector2i& t : L.offset)
-    if (t.cwiseAbs().maxCoeff() > 1) ++report.long_edges_before;
+    if (!L.cross_singular[f]) r[f] = L.residual(T, f);
   const Eigen::Vector2i units[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
   auto unit_index = [&](const Eigen::Vector2i& w) { return w.x() == 1 ? 0 : w.y() == 1 ? 1 : w.x() == -1 ? 2 : 3; };
   // Along the lattice line of a feature edge only: the edge stays on it.
@@ -152,15 +149,10 @@ void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrizati
 /// The counts after the correction.
 template <typename Domain>
 void count_lattice_defects(const Domain& d, const Integer_lattice& L, Integer_parametrization_report& report) {
-  const auto& T = d.triangles;
-  report.position_singularities_after = report.flipped_faces = report.long_edges = 0;
-  for (std::size_t f = 0; f < d.number_of_faces(); ++f) {
-    if (L.cross_singular[f]) continue;
-    if (L.residual(T, f) != Eigen::Vector2i::Zero()) ++report.position_singularities_after;
-    if (L.integer_area(T, f) < 0) ++report.flipped_faces;
-  }
-  for (const Eigen::Vector2i& t : L.offset)
-    if (t.cwiseAbs().maxCoeff() > 1) ++report.long_edges;
+  const Lattice_defects after = lattice_defects(d, L);
+  report.position_singularities_after = after.position_singular;
+  report.flipped_faces = after.flipped;
+  report.long_edges = after.long_edges;
 }
 
 /// Removes flips (faces whose integer triangle has negative area) and long

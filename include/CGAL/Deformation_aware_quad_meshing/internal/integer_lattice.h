@@ -191,6 +191,25 @@ Integer_lattice build_integer_lattice(const Domain& d, const Hierarchy_level& fi
   return L;
 }
 
+/// Defects of an integer lattice: position-singular and flipped faces (cross-singular
+/// faces are not counted), and edges with an offset component beyond one cell.
+struct Lattice_defects {
+  std::size_t position_singular = 0, flipped = 0, long_edges = 0;
+};
+
+template <typename Domain>
+Lattice_defects lattice_defects(const Domain& d, const Integer_lattice& L) {
+  Lattice_defects n;
+  for (std::size_t f = 0; f < d.number_of_faces(); ++f) {
+    if (L.cross_singular[f]) continue;
+    if (L.residual(d.triangles, f) != Eigen::Vector2i::Zero()) ++n.position_singular;
+    if (L.integer_area(d.triangles, f) < 0) ++n.flipped;
+  }
+  for (const Eigen::Vector2i& t : L.offset)
+    if (t.cwiseAbs().maxCoeff() > 1) ++n.long_edges;
+  return n;
+}
+
 /// Faces (not cross-singular) around which the integer offsets do not sum to zero.
 template <typename Domain>
 std::vector<std::size_t> position_singular_faces(const Domain& d, const Integer_lattice& L) {
