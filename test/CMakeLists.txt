@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 # One executable: CGAL headers make every translation unit slow to compile.
 add_executable(daqm_tests test_jacobian_metric.cpp test_combiners.cpp test_pose_input.cpp test_end_to_end.cpp
-  test_cross_field.cpp test_quad_mesh.cpp test_integer_parametrization.cpp test_evaluation.cpp)
+  test_cross_field.cpp test_quad_mesh.cpp test_integer_parametrization.cpp test_quad_cleanup.cpp test_evaluation.cpp)
 target_link_libraries(daqm_tests PRIVATE Deformation_aware_quad_meshing GTest::gtest_main)
 # The shared pose sets live beside the checkout; tests skip cleanly without them.
 target_compile_definitions(daqm_tests PRIVATE DAQM_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

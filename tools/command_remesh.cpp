@@ -86,6 +86,11 @@ void run_remesh(const Remesh_options& o) {
                        {"collapsed_edges", x.collapsed_edges}, {"refused_collapses", x.refused_collapses},
                        {"cell_joins", x.cell_joins}, {"other_joins", x.other_joins}, {"mended_strips", x.mended_strips},
                        {"mended_at_boundary", x.mended_at_boundary}, {"unmended_triangles", x.unmended_triangles}};
+    const auto& c = r.cleanup;
+    j["cleanup"] = {{"doublets", c.doublets}, {"diagonal_collapses", c.diagonal_collapses},
+                    {"edge_rotations", c.edge_rotations}, {"vertex_splits", c.vertex_splits}, {"passes", c.passes},
+                    {"relaxed_vertices", c.relaxed_vertices}, {"valence_energy_before", c.valence_energy_before},
+                    {"valence_energy_after", c.valence_energy_after}, {"reverted", c.reverted}};
     j["timings_s"] = {{"load", load_s}, {"metric", r.seconds_metric}, {"fields", r.seconds_fields},
                       {"extraction", r.seconds_extraction}, {"total", total_s}};
     if (o.evaluate) {

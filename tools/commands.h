@@ -22,9 +22,9 @@ struct Pipeline_options {
   std::vector<std::string> poses;
   std::string metric = "euclidean", combine = "max", guidance = "curvature";
   double faces = 1000., crease = 0., salient = 0.5, guidance_weight = 1.;
-  int threads = 0, iterations = 20;
+  int threads = 0, iterations = 20, relax = 10;
   unsigned seed = 0;
-  bool quiet = false;
+  bool quiet = false, no_cleanup = false;
 };
 
 inline void add_pipeline_options(CLI::App* cmd, Pipeline_options& o) {
@@ -40,6 +40,9 @@ inline void add_pipeline_options(CLI::App* cmd, Pipeline_options& o) {
   cmd->add_option("--crease", o.crease, "Dihedral angle (degrees) above which an edge is a crease the quads follow (0 = none)")
       ->capture_default_str()->check(CLI::Range(0., 180.));
   cmd->add_option("--iterations", o.iterations, "Smoothing sweeps per hierarchy level")->capture_default_str()->check(CLI::Range(1, 10000));
+  cmd->add_flag("--no-cleanup", o.no_cleanup, "Keep the extracted quads as they are (no valence-lowering clean-up)");
+  cmd->add_option("--relax", o.relax, "Tangential relaxation steps of the quad vertices after the clean-up (0 = none)")
+      ->capture_default_str()->check(CLI::Range(0, 1000));
   cmd->add_option("--seed", o.seed, "Random seed of the cross field")->capture_default_str();
   cmd->add_option("--threads", o.threads, "Worker threads (0 = all cores; the result does not depend on it)")->capture_default_str()->check(CLI::NonNegativeNumber);
   cmd->add_flag("--quiet", o.quiet, "No progress line");

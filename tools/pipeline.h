@@ -27,9 +27,11 @@ auto run_pipeline(const Pipeline_options& o, const Mesh& reference, const PoseRa
       DAQM::parameters::crease_angle(o.crease,
       DAQM::parameters::guidance_salient_threshold(o.salient,
       DAQM::parameters::guidance_weight(o.guidance_weight,
+      DAQM::parameters::quad_cleanup(!o.no_cleanup,
+      DAQM::parameters::relaxation_iterations(o.relax,
       DAQM::parameters::number_of_threads(o.threads,
       DAQM::parameters::progress_callback(DAQM::Progress_callback(std::ref(progress)),
-      CGAL::parameters::random_seed(o.seed).number_of_iterations(o.iterations)))))))))))));
+      CGAL::parameters::random_seed(o.seed).number_of_iterations(o.iterations)))))))))))))));
 }
 
 } // namespace daqm_tool

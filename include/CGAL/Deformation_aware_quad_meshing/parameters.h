@@ -40,6 +40,8 @@ DAQM_PARAMETER_TAG(maximum_embedding_distance)
 DAQM_PARAMETER_TAG(store_vertex_distances)
 DAQM_PARAMETER_TAG(crease_angle)
 DAQM_PARAMETER_TAG(store_fields)
+DAQM_PARAMETER_TAG(quad_cleanup)
+DAQM_PARAMETER_TAG(relaxation_iterations)
 #undef DAQM_PARAMETER_TAG
 } // namespace internal_np
 
@@ -100,6 +102,11 @@ DAQM_PARAMETER_FUNCTION(store_vertex_distances)
 DAQM_PARAMETER_FUNCTION(crease_angle)
 /// `quadrangulate_poses()` keeps the refined reference and its fields in the result (default false).
 DAQM_PARAMETER_FUNCTION(store_fields)
+/// Local clean-up of the pure quad mesh by valence-lowering operations (doublet removal, diagonal collapse,
+/// edge rotation, vertex split; default true).
+DAQM_PARAMETER_FUNCTION(quad_cleanup)
+/// Tangential relaxation steps of the quad vertices on the surface after the clean-up (default 10; 0: none).
+DAQM_PARAMETER_FUNCTION(relaxation_iterations)
 #undef DAQM_PARAMETER_FUNCTION
 } // namespace parameters
 

@@ -7,7 +7,9 @@
 #include <CGAL/Deformation_aware_quad_meshing/metric_policies.h>
 #include <CGAL/Deformation_aware_quad_meshing/pose_transfer.h>
 #include <CGAL/Deformation_aware_quad_meshing/quad_extraction.h>
+#include <CGAL/Deformation_aware_quad_meshing/internal/quad_cleanup.h>
 #include <CGAL/Deformation_aware_quad_meshing/internal/reference_refinement.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 
 #include <boost/property_map/property_map.hpp>
 
@@ -24,6 +26,7 @@ struct Quadrangulation_report {
   Position_field_report position_field;
   Integer_parametrization_report integer_parametrization;
   Extraction_report extraction;
+  Quad_cleanup_report cleanup;
   int refinement_levels = 0;      ///< bisection passes over the reference before the fields (edges to one cell)
   std::size_t field_vertices = 0; ///< vertices the fields were solved on
   int sizing_attempts = 0;        ///< position-field solves to hit the face count
@@ -83,6 +86,8 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   const double tolerance = internal::choose(np, internal_np::face_count_tolerance_t{}, 0.02);
   const Progress_callback progress = internal::choose(np, internal_np::progress_callback_t{}, Progress_callback());
   const bool store_fields = internal::choose(np, internal_np::store_fields_t{}, false);
+  const bool cleanup = internal::choose(np, internal_np::quad_cleanup_t{}, true);
+  const int relaxation = internal::choose(np, internal_np::relaxation_iterations_t{}, 10);
   if (!(target >= 1.)) throw std::invalid_argument("quadrangulate_poses: number_of_output_faces must be at least 1");
   const internal::Cross_field_options field_options(np);
   auto note = [&](const char* stage) { if (progress) progress(stage, 1.); };
@@ -137,6 +142,17 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   report.cross_field = internal::solve_cross_field(problem, field_options, cross);
   note("cross field");
 
+  // One AABB tree on pose 0 serves the projection of new points and the embedding.
+  const Reference_locator<TriangleMesh, std::decay_t<decltype(vpm)>> locator(reference_mesh, vpm);
+  using Locator_point = typename decltype(locator)::Point_3;
+  const internal::Quad_cleanup::Projection project = [&](const Eigen::Vector3d& p, Eigen::Vector3d& on, Eigen::Vector3d& n) {
+    const auto loc = locator.locate(Locator_point(p.x(), p.y(), p.z()));
+    const auto c = CGAL::Polygon_mesh_processing::construct_point(loc, reference_mesh, CGAL::parameters::vertex_point_map(vpm));
+    const auto fn = CGAL::Polygon_mesh_processing::compute_face_normal(loc.first, reference_mesh, CGAL::parameters::vertex_point_map(vpm));
+    on = Eigen::Vector3d(CGAL::to_double(c.x()), CGAL::to_double(c.y()), CGAL::to_double(c.z()));
+    n = Eigen::Vector3d(CGAL::to_double(fn.x()), CGAL::to_double(fn.y()), CGAL::to_double(fn.z()));
+  };
+
   // Position field and extraction, rescaling h until the face count fits.
   internal::Work_mesh best;
   double best_error = std::numeric_limits<double>::infinity();
@@ -162,6 +178,16 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     Extraction_report extraction;
     internal::Work_mesh m = internal::Quad_extractor<decltype(problem.domain)>(problem.domain, lattice, q_even)
                                 .run(!quad_dominant, extraction);
+    // Points inserted by the mending are midpoints of chords: bring them onto pose 0.
+    if (auto inserted = m.property_map<internal::Work_mesh::Vertex_index, char>("v:inserted"); inserted.second)
+      for (auto v : m.vertices()) {
+        if (!inserted.first[v]) continue;
+        const auto& p = m.point(v);
+        const Locator_point c = locator.closest_point(Locator_point(p.x(), p.y(), p.z()));
+        m.point(v) = internal::Work_kernel::Point_3(CGAL::to_double(c.x()), CGAL::to_double(c.y()), CGAL::to_double(c.z()));
+      }
+    Quad_cleanup_report cleaned;
+    if (cleanup && !quad_dominant) m = internal::Quad_cleanup(m, project).run(0, cleaned);
     extraction_s += seconds(t0);
     ++report.sizing_attempts;
     const double count = double(m.number_of_faces());
@@ -172,6 +198,7 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
       report.position_field = std::move(position);
       report.integer_parametrization = integer;
       report.extraction = extraction;
+      report.cleanup = cleaned;
       if (store_fields) {
         Quadrangulation_fields& s = result.fields;
         s.points = fine.points;
@@ -192,17 +219,13 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   note("position field and extraction");
 
   t0 = Clock::now();
-  // One AABB tree on pose 0 serves the projection of new points and the embedding.
-  const Reference_locator<TriangleMesh, std::decay_t<decltype(vpm)>> locator(reference_mesh, vpm);
-  // Points inserted by the mending are midpoints of chords: bring them onto pose 0.
-  if (auto inserted = best.property_map<internal::Work_mesh::Vertex_index, char>("v:inserted"); inserted.second) {
-    using Point = typename decltype(locator)::Point_3;
-    for (auto v : best.vertices()) {
-      if (!inserted.first[v]) continue;
-      const auto& p = best.point(v);
-      const Point c = locator.closest_point(Point(p.x(), p.y(), p.z()));
-      best.point(v) = internal::Work_kernel::Point_3(CGAL::to_double(c.x()), CGAL::to_double(c.y()), CGAL::to_double(c.z()));
-    }
+  if (cleanup && !quad_dominant) {
+    // The relaxation once, on the mesh kept (the clean-up's changes of
+    // connectivity ran in every attempt: they change the face count).
+    Quad_cleanup_report relaxed;
+    best = internal::Quad_cleanup(best, project).run(relaxation, relaxed, false);
+    report.cleanup.relaxed_vertices = relaxed.relaxed_vertices;
+    report.cleanup.reverted = report.cleanup.reverted || relaxed.reverted;
   }
   report.faces = best.number_of_faces();
   CGAL::copy_face_graph(best, quad_mesh);

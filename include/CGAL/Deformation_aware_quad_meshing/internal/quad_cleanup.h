@@ -1,0 +1,616 @@
+// Copyright (c) 2026 DAQM contributors. Header-only, C++17.
+#ifndef CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTERNAL_QUAD_CLEANUP_H
+#define CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTERNAL_QUAD_CLEANUP_H
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <set>
+#include <vector>
+
+namespace CGAL {
+namespace Deformation_aware_quad_meshing {
+
+/// \ingroup PkgDAQMRef
+/// What the local clean-up of the extracted quad mesh changed.
+struct Quad_cleanup_report {
+  std::size_t doublets = 0;            ///< interior valence-2 vertices removed (their two quads merged)
+  std::size_t diagonal_collapses = 0;  ///< quads collapsed along a diagonal
+  std::size_t edge_rotations = 0;      ///< edges turned inside their two quads
+  std::size_t vertex_splits = 0;       ///< vertices of valence 6 or more split by a new quad
+  std::size_t passes = 0;
+  std::size_t relaxed_vertices = 0;    ///< vertices moved by the tangential relaxation
+  long valence_energy_before = 0, valence_energy_after = 0;  ///< sum of (valence - 4)^2, interior vertices
+  bool reverted = false;               ///< the result failed the topology check: the input was kept
+};
+
+namespace internal {
+
+/// Local clean-up of a pure quad mesh on the reference surface, one member per
+/// step: the extraction leaves pairs of valence-3/5 vertices and a few
+/// valence-2 and high-valence vertices where the lattice is cut by rounding;
+/// each step is a local change of connectivity that lowers the sum of squared
+/// valence deviations (Tarini et al. 2010, "Practical quad mesh
+/// simplification": doublet removal, diagonal collapse, edge rotation, and its
+/// inverse for high valences, the vertex split), taken only where every new
+/// quad is convex enough on the surface. Then a tangential relaxation: each
+/// free vertex moves toward the mean of its edge neighbours (a fixed point on a
+/// regular grid, even an anisotropic one), projected back onto the surface.
+/// Boundary and feature vertices are never changed or moved, so closed stays
+/// closed, boundaries and creases stay; the Euler characteristic is checked at
+/// the end and the input kept if anything went wrong.
+class Quad_cleanup {
+public:
+  using Mesh = CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3>;
+  /// Closest point on the reference surface and the surface normal there.
+  using Projection = std::function<void(const Eigen::Vector3d& p, Eigen::Vector3d& on_surface, Eigen::Vector3d& normal)>;
+
+  Quad_cleanup(const Mesh& quads, Projection project) : m_input(quads), m_project(std::move(project)) {}
+
+  /// The changes of connectivity (unless `change_connectivity` is false),
+  /// then `relaxation_iterations` relaxation steps.
+  Mesh run(int relaxation_iterations, Quad_cleanup_report& report, bool change_connectivity = true) {
+    if (!read_input()) return m_input;
+    report.valence_energy_before = valence_energy();
+    // Greedy descent first, then pairs of changes: a first change that does
+    // not lower the energy (a valence-3/5 pair moved by a rotation) kept only
+    // when a second one next to it then does (the pair meets its opposite, or
+    // a singular vertex).
+    for (int pass = 0; pass < 30 && change_connectivity; ++pass) {
+      std::size_t changed = 0;
+      for (int min_gain : {1, 0})
+        for (std::uint32_t v = 0; v < m_point.size(); ++v) {
+          if (!m_vertex_alive[v] || m_fixed[v] || (min_gain == 0 && valence(v) == 4)) continue;
+          for (const Change& c : changes_around(v)) {
+            const std::size_t mark = m_log.size();
+            const int gain = apply(c, min_gain, report);
+            if (gain == no_change) continue;
+            if (gain <= 0 && !improve_after(mark, gain, report)) { undo(mark, report); continue; }
+            m_log.clear();
+            m_counted.clear();
+            ++changed;
+            break;
+          }
+        }
+      ++report.passes;
+      if (changed == 0) break;
+    }
+    report.valence_energy_after = valence_energy();
+    report.relaxed_vertices = relax(relaxation_iterations);
+    Mesh out;
+    if (!write_output(out)) {
+      report = Quad_cleanup_report{};
+      report.reverted = true;
+      return m_input;
+    }
+    return out;
+  }
+
+private:
+  using Quad = std::array<std::uint32_t, 4>;
+  static constexpr std::uint32_t none = std::uint32_t(-1);
+  static constexpr int no_change = -1000;
+
+  enum class Kind : char { doublet, collapse, rotation, split };
+  /// A candidate change: the vertex it is about and, for collapses and
+  /// rotations, the face and corner (the diagonal from it, the edge after it).
+  struct Change {
+    Kind kind;
+    std::uint32_t vertex, face;
+    int corner;
+  };
+  /// One entry of the undo log.
+  struct Undo {
+    enum Type : char { face_added, face_removed, point_moved, vertex_added, vertex_removed } type;
+    std::uint32_t index;
+    Quad quad;
+    Eigen::Vector3d point;
+    Kind kind;  // the change an entry belongs to (for the report), on its first entry
+  };
+
+  // --- data ---------------------------------------------------------------
+  const Mesh& m_input;
+  Projection m_project;
+  double m_mean_edge = 0.;
+  std::vector<Eigen::Vector3d> m_point;
+  std::vector<char> m_fixed, m_vertex_alive, m_inserted;
+  std::vector<Quad> m_face;
+  std::vector<char> m_face_alive;
+  std::vector<std::vector<std::uint32_t>> m_faces_of;  // kept up to date by every change
+  std::set<std::pair<std::uint32_t, std::uint32_t>> m_feature_edges;
+  std::vector<Undo> m_log;
+
+  bool read_input() {
+    for (auto f : m_input.faces())
+      if (CGAL::degree(f, m_input) != 4) return false;  // only pure quad meshes are cleaned
+    const std::size_t nv = m_input.number_of_vertices();
+    if (nv != m_input.vertices().size() || m_input.has_garbage()) return false;
+    m_point.resize(nv);
+    m_fixed.assign(nv, 0);
+    m_vertex_alive.assign(nv, 1);
+    m_inserted.assign(nv, 0);
+    const auto feature = m_input.property_map<Mesh::Edge_index, char>("e:feature");
+    const auto inserted = m_input.property_map<Mesh::Vertex_index, char>("v:inserted");
+    for (auto v : m_input.vertices()) {
+      const auto& p = m_input.point(v);
+      m_point[std::size_t(v)] = Eigen::Vector3d(p.x(), p.y(), p.z());
+      if (m_input.is_border(v, false)) m_fixed[std::size_t(v)] = 1;
+      if (inserted.second) m_inserted[std::size_t(v)] = inserted.first[v];
+    }
+    for (auto e : m_input.edges()) {
+      const std::uint32_t a = std::uint32_t(m_input.vertex(e, 0)), b = std::uint32_t(m_input.vertex(e, 1));
+      if (m_input.is_border(e)) { m_fixed[a] = m_fixed[b] = 1; }
+      if (feature.second && feature.first[e]) {
+        m_fixed[a] = m_fixed[b] = 1;
+        m_feature_edges.insert({std::min(a, b), std::max(a, b)});
+      }
+    }
+    m_faces_of.assign(nv, {});
+    for (auto f : m_input.faces()) {
+      Quad q;
+      int k = 0;
+      for (auto v : CGAL::vertices_around_face(m_input.halfedge(f), m_input)) q[k++] = std::uint32_t(v);
+      add_face(q);
+    }
+    m_log.clear();
+    m_counted.clear();
+    double length = 0.;
+    for (const Quad& q : m_face)
+      for (int k = 0; k < 4; ++k) length += (m_point[q[k]] - m_point[q[(k + 1) % 4]]).norm();
+    m_mean_edge = m_face.empty() ? 0. : length / double(4 * m_face.size());
+    return true;
+  }
+
+  static int position(const Quad& q, std::uint32_t v) {
+    for (int k = 0; k < 4; ++k)
+      if (q[k] == v) return k;
+    return -1;
+  }
+  // An interior vertex has as many edges as quads.
+  int valence(std::uint32_t v) const { return int(m_faces_of[v].size()); }
+  static int deviation(int valence) { return (valence - 4) * (valence - 4); }
+
+  long valence_energy() const {
+    long e = 0;
+    for (std::uint32_t v = 0; v < m_point.size(); ++v)
+      if (m_vertex_alive[v] && !m_fixed[v]) e += deviation(valence(v));
+    return e;
+  }
+
+  // --- elementary edits, logged --------------------------------------------
+  std::uint32_t add_face(const Quad& q) {
+    m_face.push_back(q);
+    m_face_alive.push_back(1);
+    const std::uint32_t f = std::uint32_t(m_face.size() - 1);
+    for (std::uint32_t v : q) m_faces_of[v].push_back(f);
+    m_log.push_back({Undo::face_added, f, q, {}, Kind::doublet});
+    return f;
+  }
+  void remove_face(std::uint32_t f) {
+    m_face_alive[f] = 0;
+    for (std::uint32_t v : m_face[f]) {
+      auto& l = m_faces_of[v];
+      l.erase(std::find(l.begin(), l.end(), f));
+    }
+    m_log.push_back({Undo::face_removed, f, m_face[f], {}, Kind::doublet});
+  }
+  void move_point(std::uint32_t v, const Eigen::Vector3d& p) {
+    m_log.push_back({Undo::point_moved, v, {}, m_point[v], Kind::doublet});
+    m_point[v] = p;
+  }
+  std::uint32_t add_vertex(const Eigen::Vector3d& p) {
+    m_point.push_back(p);
+    m_fixed.push_back(0);
+    m_vertex_alive.push_back(1);
+    m_inserted.push_back(0);
+    m_faces_of.emplace_back();
+    m_log.push_back({Undo::vertex_added, std::uint32_t(m_point.size() - 1), {}, {}, Kind::doublet});
+    return std::uint32_t(m_point.size() - 1);
+  }
+  void remove_vertex(std::uint32_t v) {
+    m_vertex_alive[v] = 0;
+    m_log.push_back({Undo::vertex_removed, v, {}, {}, Kind::doublet});
+  }
+  /// Takes back every edit after `mark` (and the report's count of them).
+  void undo(std::size_t mark, Quad_cleanup_report& report) {
+    while (m_log.size() > mark) {
+      const Undo u = m_log.back();
+      m_log.pop_back();
+      switch (u.type) {
+        case Undo::face_added:
+          for (std::uint32_t v : u.quad) { auto& l = m_faces_of[v]; l.erase(std::find(l.begin(), l.end(), u.index)); }
+          m_face.pop_back();
+          m_face_alive.pop_back();
+          break;
+        case Undo::face_removed:
+          m_face_alive[u.index] = 1;
+          for (std::uint32_t v : u.quad) m_faces_of[v].push_back(u.index);
+          break;
+        case Undo::point_moved: m_point[u.index] = u.point; break;
+        case Undo::vertex_added:
+          m_point.pop_back(); m_fixed.pop_back(); m_vertex_alive.pop_back(); m_inserted.pop_back(); m_faces_of.pop_back();
+          break;
+        case Undo::vertex_removed: m_vertex_alive[u.index] = 1; break;
+      }
+    }
+    for (std::size_t k = m_counted.size(); k-- > 0;)
+      if (m_counted[k].first >= mark) { --count_of(report, m_counted[k].second); m_counted.erase(m_counted.begin() + long(k)); }
+  }
+  std::vector<std::pair<std::size_t, Kind>> m_counted;  // log position and kind of each counted change
+  static std::size_t& count_of(Quad_cleanup_report& r, Kind k) {
+    return k == Kind::doublet ? r.doublets : k == Kind::collapse ? r.diagonal_collapses : k == Kind::rotation ? r.edge_rotations : r.vertex_splits;
+  }
+  void count(Quad_cleanup_report& r, Kind k, std::size_t mark) {
+    ++count_of(r, k);
+    m_counted.push_back({mark, k});
+  }
+
+  /// Edge neighbours of v (each once).
+  std::vector<std::uint32_t> neighbours(std::uint32_t v) const {
+    std::vector<std::uint32_t> n;
+    for (std::uint32_t f : m_faces_of[v]) {
+      const Quad& q = m_face[f];
+      const int k = position(q, v);
+      n.push_back(q[(k + 1) % 4]);
+      n.push_back(q[(k + 3) % 4]);
+    }
+    std::sort(n.begin(), n.end());
+    n.erase(std::unique(n.begin(), n.end()), n.end());
+    return n;
+  }
+  bool adjacent(std::uint32_t a, std::uint32_t b) const {
+    const auto n = neighbours(a);
+    return std::binary_search(n.begin(), n.end(), b);
+  }
+
+  /// The faces around interior vertex v in order (each face's successor is
+  /// the face across the edge to its previous corner); empty if the fan is
+  /// not a closed disc.
+  std::vector<std::uint32_t> fan(std::uint32_t v) const {
+    std::vector<std::uint32_t> order;
+    const auto& around = m_faces_of[v];
+    if (around.empty()) return order;
+    std::uint32_t f = around.front();
+    for (std::size_t step = 0; step < around.size(); ++step) {
+      order.push_back(f);
+      const Quad& q = m_face[f];
+      const std::uint32_t prev = q[(position(q, v) + 3) % 4];
+      std::uint32_t next = none;
+      for (std::uint32_t g : around)
+        if (g != f && m_face[g][(position(m_face[g], v) + 1) % 4] == prev) next = g;
+      if (next == none) return {};
+      f = next;
+    }
+    if (f != order.front()) return {};
+    return order;
+  }
+
+  /// A new quad is acceptable when its corners turn the same way as the
+  /// surface normal and none is nearly flat (a scaled Jacobian above 0.1).
+  bool good_quad(const Quad& q, const Eigen::Vector3d& normal) const {
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector3d& p = m_point[q[k]];
+      const Eigen::Vector3d a = m_point[q[(k + 1) % 4]] - p, b = m_point[q[(k + 3) % 4]] - p;
+      const double l = a.norm() * b.norm();
+      if (!(l > 0.) || a.cross(b).dot(normal) < 0.1 * l) return false;
+    }
+    return true;
+  }
+  /// The surface a change removes (a vertex, an edge's midpoint) must stay
+  /// within half an edge of the new quads: a doublet or a collapse at the tip
+  /// of an ear would cut the tip off.
+  bool keeps_shape(const Eigen::Vector3d& removed, const std::vector<Quad>& quads) const {
+    using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+    auto point = [&](std::uint32_t v) { return K::Point_3(m_point[v].x(), m_point[v].y(), m_point[v].z()); };
+    const K::Point_3 r(removed.x(), removed.y(), removed.z());
+    double best = std::numeric_limits<double>::infinity();
+    for (const Quad& q : quads)
+      for (int k = 0; k < 2; ++k) {
+        const K::Triangle_3 t0(point(q[k]), point(q[k + 1]), point(q[(k + 2) % 4]));
+        const K::Triangle_3 t1(point(q[(k + 2) % 4]), point(q[(k + 3) % 4]), point(q[k]));
+        for (const K::Triangle_3& t : {t0, t1})
+          if (!t.is_degenerate()) best = std::min(best, CGAL::squared_distance(r, t));
+      }
+    return best <= 0.25 * m_mean_edge * m_mean_edge;
+  }
+  Eigen::Vector3d normal_of(const std::vector<std::uint32_t>& faces) const {
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    for (std::uint32_t f : faces) {
+      const Quad& q = m_face[f];
+      n += (m_point[q[2]] - m_point[q[0]]).cross(m_point[q[3]] - m_point[q[1]]);
+    }
+    return n.normalized();
+  }
+
+  // --- the changes -----------------------------------------------------------
+  std::vector<Change> changes_around(std::uint32_t v) const {
+    std::vector<Change> c;
+    if (!m_vertex_alive[v] || m_fixed[v]) return c;
+    c.push_back({Kind::doublet, v, none, 0});
+    c.push_back({Kind::split, v, none, 0});
+    for (std::uint32_t f : m_faces_of[v]) {
+      const int k = position(m_face[f], v);
+      c.push_back({Kind::collapse, v, f, k % 2});
+      c.push_back({Kind::rotation, v, f, k});            // edge v -> next
+      c.push_back({Kind::rotation, v, f, (k + 3) % 4});  // edge prev -> v
+    }
+    return c;
+  }
+
+  /// Applies change c if it lowers the energy by at least min_gain and
+  /// passes the checks; returns the gain, or no_change.
+  int apply(const Change& c, int min_gain, Quad_cleanup_report& report) {
+    if (c.face != none && !m_face_alive[c.face]) return no_change;
+    const std::size_t mark = m_log.size();
+    int gain = no_change;
+    switch (c.kind) {
+      case Kind::doublet: gain = remove_doublet(c.vertex, min_gain); break;
+      case Kind::collapse: gain = collapse_diagonal(c.face, c.corner, min_gain); break;
+      case Kind::rotation: gain = rotate_edge(c.face, c.corner, min_gain); break;
+      case Kind::split: gain = split_vertex(c.vertex, min_gain); break;
+    }
+    if (gain != no_change) count(report, c.kind, mark);
+    return gain;
+  }
+
+  /// After a change of gain `first` (at most 0) logged from `mark`: the best
+  /// following change around the vertices it touched that makes the pair
+  /// lower the energy, applied; false if there is none.
+  bool improve_after(std::size_t mark, int first, Quad_cleanup_report& report) {
+    std::vector<std::uint32_t> touched;
+    for (std::size_t k = mark; k < m_log.size(); ++k)
+      if (m_log[k].type == Undo::face_added)
+        for (std::uint32_t v : m_log[k].quad) touched.push_back(v);
+    std::sort(touched.begin(), touched.end());
+    touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+    for (std::uint32_t v : touched)
+      for (const Change& c : changes_around(v)) {
+        const int gain = apply(c, 1 - first, report);
+        if (gain != no_change) return true;
+      }
+    return false;
+  }
+
+  /// Interior valence-2 vertex v: its two quads become one.
+  int remove_doublet(std::uint32_t v, int min_gain) {
+    if (valence(v) != 2) return no_change;
+    const std::vector<std::uint32_t> fs = m_faces_of[v];
+    const Quad q1 = m_face[fs[0]], q2 = m_face[fs[1]];
+    const int i = position(q1, v), j = position(q2, v);
+    const std::uint32_t a = q1[(i + 1) % 4], x = q1[(i + 2) % 4], b = q1[(i + 3) % 4], y = q2[(j + 2) % 4];
+    if (q2[(j + 1) % 4] != b || q2[(j + 3) % 4] != a || x == y) return no_change;
+    const int gain = deviation(2) + (m_fixed[a] ? 0 : deviation(valence(a)) - deviation(valence(a) - 1)) +
+                     (m_fixed[b] ? 0 : deviation(valence(b)) - deviation(valence(b) - 1));
+    if (gain < min_gain || !keeps_shape(m_point[v], {Quad{a, x, b, y}})) return no_change;
+    remove_face(fs[0]);
+    remove_face(fs[1]);
+    add_face({a, x, b, y});
+    remove_vertex(v);
+    return gain;
+  }
+
+  /// Quad f = (a, b, c, d), a = corner k: a and c merged at their midpoint.
+  int collapse_diagonal(std::uint32_t f, int k, int min_gain) {
+    const Quad q = m_face[f];
+    const std::uint32_t a = q[k], b = q[k + 1], c = q[k + 2], d = q[(k + 3) % 4];
+    if (m_fixed[a] || m_fixed[b] || m_fixed[c] || m_fixed[d]) return no_change;
+    const int va = valence(a), vb = valence(b), vc = valence(c), vd = valence(d);
+    if (vb < 4 || vd < 4) return no_change;
+    const int gain = deviation(va) + deviation(vc) + deviation(vb) + deviation(vd) - deviation(va + vc - 2) -
+                     deviation(vb - 1) - deviation(vd - 1);
+    if (gain < min_gain) return no_change;
+    // Link condition: apart from this quad, the faces of a and of c share no vertex but b and d.
+    std::vector<std::uint32_t> around, near_a, near_c;
+    for (std::uint32_t g : m_faces_of[a]) if (g != f) { around.push_back(g); for (auto w : m_face[g]) near_a.push_back(w); }
+    for (std::uint32_t g : m_faces_of[c]) if (g != f) { around.push_back(g); for (auto w : m_face[g]) near_c.push_back(w); }
+    std::sort(near_a.begin(), near_a.end());
+    std::sort(near_c.begin(), near_c.end());
+    std::vector<std::uint32_t> common;
+    std::set_intersection(near_a.begin(), near_a.end(), near_c.begin(), near_c.end(), std::back_inserter(common));
+    if (std::any_of(common.begin(), common.end(), [&](std::uint32_t w) { return w != b && w != d; })) return no_change;
+    Eigen::Vector3d m, normal;
+    m_project(0.5 * (m_point[a] + m_point[c]), m, normal);
+    const Eigen::Vector3d old_a = m_point[a], old_c = m_point[c];
+    std::vector<Quad> changed;
+    const Eigen::Vector3d keep = m_point[a];
+    m_point[a] = m;
+    bool ok = true;
+    for (std::uint32_t g : around) {
+      Quad r = m_face[g];
+      for (auto& w : r) if (w == c) w = a;
+      ok = ok && good_quad(r, normal);
+      changed.push_back(r);
+    }
+    ok = ok && keeps_shape(old_a, changed) && keeps_shape(old_c, changed);
+    m_point[a] = keep;
+    if (!ok) return no_change;
+    for (std::uint32_t g : around) remove_face(g);
+    remove_face(f);
+    for (const Quad& r : changed) add_face(r);
+    move_point(a, m);
+    remove_vertex(c);
+    m_inserted[a] = 0;
+    return gain;
+  }
+
+  /// The edge from corner k to k+1 of quad f1 = (a, b, c, d), shared with
+  /// f2 = (b, a, e, g), turned to c-e or d-g in the hexagon b c d a e g: a and
+  /// b lose an edge, the new diagonal's ends gain one.
+  int rotate_edge(std::uint32_t f1, int k, int min_gain) {
+    const Quad q1 = m_face[f1];
+    const std::uint32_t a = q1[k], b = q1[(k + 1) % 4], c = q1[(k + 2) % 4], d = q1[(k + 3) % 4];
+    if (m_fixed[a] || m_fixed[b] || valence(a) <= 3 || valence(b) <= 3) return no_change;
+    std::uint32_t f2 = none;
+    for (std::uint32_t g : m_faces_of[a])
+      if (g != f1) {
+        const int i = position(m_face[g], b);
+        if (i >= 0 && m_face[g][(i + 1) % 4] == a) f2 = g;
+      }
+    if (f2 == none) return no_change;
+    const Quad q2 = m_face[f2];
+    const int i = position(q2, b);
+    const std::uint32_t e = q2[(i + 2) % 4], g = q2[(i + 3) % 4];
+    std::array<std::uint32_t, 6> hex{b, c, d, a, e, g};
+    std::sort(hex.begin(), hex.end());
+    if (std::adjacent_find(hex.begin(), hex.end()) != hex.end()) return no_change;
+    const int base = deviation(valence(a)) + deviation(valence(b)) - deviation(valence(a) - 1) - deviation(valence(b) - 1);
+    int best_gain = no_change, best = -1;
+    for (int option = 0; option < 2; ++option) {
+      const std::uint32_t x = option == 0 ? c : d, y = option == 0 ? e : g;
+      if (m_fixed[x] || m_fixed[y] || adjacent(x, y)) continue;
+      const int gain = base + deviation(valence(x)) + deviation(valence(y)) - deviation(valence(x) + 1) - deviation(valence(y) + 1);
+      if (gain >= min_gain && gain > best_gain) { best_gain = gain; best = option; }
+    }
+    if (best < 0) return no_change;
+    const Quad n1 = best == 0 ? Quad{c, d, a, e} : Quad{d, a, e, g};
+    const Quad n2 = best == 0 ? Quad{e, g, b, c} : Quad{g, b, c, d};
+    const Eigen::Vector3d normal = normal_of({f1, f2});
+    if (!good_quad(n1, normal) || !good_quad(n2, normal) || !keeps_shape(0.5 * (m_point[a] + m_point[b]), {n1, n2}))
+      return no_change;
+    remove_face(f1);
+    remove_face(f2);
+    add_face(n1);
+    add_face(n2);
+    return best_gain;
+  }
+
+  /// Vertex v of valence n >= 5 split in two by a new quad (v, p_i, v', p_j):
+  /// each half keeps about n/2 of the quads.
+  int split_vertex(std::uint32_t v, int min_gain) {
+    if (valence(v) < 5) return no_change;
+    const std::vector<std::uint32_t> order = fan(v);
+    if (order.empty()) return no_change;
+    const int n = int(order.size()), half = n / 2;
+    // p_k: the corner after v in face k (the edge between faces k-1 and k).
+    auto p = [&](int k) { const Quad& q = m_face[order[std::size_t(k % n)]]; return q[(position(q, v) + 1) % 4]; };
+    int best = -1, best_gain = no_change;
+    for (int i = 0; i < n; ++i) {
+      const std::uint32_t pi = p(i), pj = p(i + half);
+      if (m_fixed[pi] || m_fixed[pj]) continue;
+      const int gain = deviation(n) - deviation(half + 1) - deviation(n - half + 1) + deviation(valence(pi)) +
+                       deviation(valence(pj)) - deviation(valence(pi) + 1) - deviation(valence(pj) + 1);
+      if (gain >= min_gain && gain > best_gain) { best_gain = gain; best = i; }
+    }
+    if (best < 0) return no_change;
+    std::vector<std::uint32_t> moved, kept;
+    for (int k = 0; k < n; ++k) ((k - best + n) % n < half ? moved : kept).push_back(order[std::size_t(k)]);
+    auto centre = [&](const std::vector<std::uint32_t>& fs) {
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      for (std::uint32_t f : fs) for (std::uint32_t w : m_face[f]) c += m_point[w];
+      return Eigen::Vector3d(c / double(4 * fs.size()));
+    };
+    const Eigen::Vector3d normal = normal_of(order), old = m_point[v];
+    Eigen::Vector3d pv, pw, nn;
+    m_project(0.5 * (old + centre(kept)), pv, nn);
+    m_project(0.5 * (old + centre(moved)), pw, nn);
+    const std::uint32_t pi = p(best), pj = p(best + half);
+    const std::size_t mark = m_log.size();
+    const std::uint32_t w = add_vertex(pw);
+    move_point(v, pv);
+    std::vector<Quad> changed;
+    const Quad split{v, pi, w, pj};
+    bool ok = good_quad(split, normal);
+    for (std::uint32_t f : order) {
+      Quad r = m_face[f];
+      if (std::find(moved.begin(), moved.end(), f) != moved.end()) for (auto& x : r) if (x == v) x = w;
+      ok = ok && good_quad(r, normal);
+      changed.push_back(r);
+    }
+    if (!ok) {
+      Quad_cleanup_report ignored;
+      undo(mark, ignored);
+      return no_change;
+    }
+    for (std::uint32_t f : order) remove_face(f);
+    for (const Quad& r : changed) add_face(r);
+    add_face(split);
+    m_inserted[v] = 0;
+    return best_gain;
+  }
+
+  /// Jacobi steps toward the mean of the edge neighbours, half way, projected
+  /// onto the surface; a step is taken back where it would fold a quad or move
+  /// farther than `max_move` from where the vertex started (touching sheets).
+  std::size_t relax(int iterations) {
+    std::vector<char> moved(m_point.size(), 0);
+    const std::vector<Eigen::Vector3d> start = m_point;
+    std::vector<std::vector<std::uint32_t>> nbr(m_point.size());
+    for (std::uint32_t v = 0; v < m_point.size(); ++v)
+      if (m_vertex_alive[v] && !m_fixed[v]) nbr[v] = neighbours(v);
+    for (int it = 0; it < iterations; ++it) {
+      std::vector<Eigen::Vector3d> next = m_point;
+      std::vector<Eigen::Vector3d> normal(m_point.size(), Eigen::Vector3d::Zero());
+      for (std::uint32_t v = 0; v < m_point.size(); ++v) {
+        if (nbr[v].empty()) continue;
+        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+        for (std::uint32_t w : nbr[v]) mean += m_point[w];
+        mean /= double(nbr[v].size());
+        Eigen::Vector3d p, n;
+        m_project(m_point[v] + 0.5 * (mean - m_point[v]), p, n);
+        if ((p - start[v]).norm() > 0.5 * m_mean_edge) continue;  // never onto another sheet
+        next[v] = p;
+        normal[v] = n;
+      }
+      for (std::uint32_t v = 0; v < m_point.size(); ++v) {
+        if (next[v] == m_point[v]) continue;
+        std::swap(m_point[v], next[v]);
+        bool ok = true;
+        for (std::uint32_t f : m_faces_of[v]) ok = ok && good_quad(m_face[f], normal[v]);
+        if (ok) moved[v] = 1;
+        else std::swap(m_point[v], next[v]);
+      }
+    }
+    return std::size_t(std::count(moved.begin(), moved.end(), 1));
+  }
+
+  bool write_output(Mesh& out) {
+    std::vector<Mesh::Vertex_index> id(m_point.size());
+    auto inserted = out.add_property_map<Mesh::Vertex_index, char>("v:inserted", 0).first;
+    for (std::uint32_t v = 0; v < m_point.size(); ++v)
+      if (m_vertex_alive[v] && !m_faces_of[v].empty()) {
+        id[v] = out.add_vertex(Mesh::Point(m_point[v].x(), m_point[v].y(), m_point[v].z()));
+        inserted[id[v]] = m_inserted[v];
+      }
+    for (std::uint32_t f = 0; f < m_face.size(); ++f) {
+      if (!m_face_alive[f]) continue;
+      const Quad& q = m_face[f];
+      if (out.add_face(id[q[0]], id[q[1]], id[q[2]], id[q[3]]) == Mesh::null_face()) return false;
+    }
+    auto feature = out.add_property_map<Mesh::Edge_index, char>("e:feature", 0).first;
+    for (const auto& [a, b] : m_feature_edges) {
+      const auto h = out.halfedge(id[a], id[b]);
+      if (h == Mesh::null_halfedge()) return false;
+      feature[out.edge(h)] = 1;
+    }
+    const auto euler = [](const Mesh& m) {
+      return long(m.number_of_vertices()) - long(m.number_of_edges()) + long(m.number_of_faces());
+    };
+    std::size_t border_in = 0, border_out = 0;
+    for (auto h : m_input.halfedges()) border_in += m_input.is_border(h);
+    for (auto h : out.halfedges()) border_out += out.is_border(h);
+    // Every vertex one fan: as many faces around it as faces list it.
+    std::vector<std::size_t> listed(out.number_of_vertices(), 0);
+    for (auto f : out.faces())
+      for (auto v : CGAL::vertices_around_face(out.halfedge(f), out)) ++listed[std::size_t(v)];
+    for (auto v : out.vertices()) {
+      std::size_t around = 0;
+      for (auto f : CGAL::faces_around_target(out.halfedge(v), out)) around += f != Mesh::null_face();
+      if (around != listed[std::size_t(v)]) return false;
+    }
+    return euler(out) == euler(m_input) && border_in == border_out && out.is_valid(false);
+  }
+};
+
+} // namespace internal
+} // namespace Deformation_aware_quad_meshing
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,143 @@
+// Local clean-up of the extracted quad mesh: valence-lowering changes undo
+// known defects on a planar grid, leave a regular grid alone, and on the
+// shared sets lower the irregular vertices and raise the scaled Jacobian.
+#include "test_meshes.h"
+
+#include <CGAL/Deformation_aware_quad_meshing/internal/quad_cleanup.h>
+#include <CGAL/Deformation_aware_quad_meshing/quadrangulate_poses.h>
+
+using namespace daqm_test;
+
+namespace {
+
+using Cleanup = DAQM::internal::Quad_cleanup;
+using Work_mesh = Cleanup::Mesh;
+using Quad = std::array<std::uint32_t, 4>;
+
+/// n x n unit quads of the plane z = 0, counter-clockwise seen from +z.
+struct Grid {
+  int n;
+  std::vector<Eigen::Vector3d> points;
+  std::vector<Quad> quads;
+  explicit Grid(int n_) : n(n_) {
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) points.emplace_back(i, j, 0.);
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) quads.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+  }
+  std::uint32_t id(int i, int j) const { return std::uint32_t(j * (n + 1) + i); }
+  std::size_t quad_at(int i, int j) const { return std::size_t(j * n + i); }
+  Work_mesh mesh() const {
+    Work_mesh m;
+    for (const Eigen::Vector3d& p : points) m.add_vertex(Work_mesh::Point(p.x(), p.y(), p.z()));
+    for (const Quad& q : quads) {
+      const auto f = m.add_face(Work_mesh::Vertex_index(q[0]), Work_mesh::Vertex_index(q[1]),
+                                Work_mesh::Vertex_index(q[2]), Work_mesh::Vertex_index(q[3]));
+      EXPECT_NE(f, Work_mesh::null_face());
+    }
+    return m;
+  }
+};
+
+const Cleanup::Projection onto_plane = [](const Eigen::Vector3d& p, Eigen::Vector3d& on, Eigen::Vector3d& n) {
+  on = Eigen::Vector3d(p.x(), p.y(), 0.);
+  n = Eigen::Vector3d::UnitZ();
+};
+
+std::size_t irregular_interior(const Work_mesh& m) {
+  std::size_t k = 0;
+  for (auto v : m.vertices()) k += !m.is_border(v) && CGAL::degree(v, m) != 4;
+  return k;
+}
+long euler(const Work_mesh& m) {
+  return long(m.number_of_vertices()) - long(m.number_of_edges()) + long(m.number_of_faces());
+}
+std::size_t border_halfedges(const Work_mesh& m) {
+  std::size_t k = 0;
+  for (auto h : m.halfedges()) k += m.is_border(h);
+  return k;
+}
+
+} // namespace
+
+TEST(QuadCleanup, RegularGridIsLeftAsItIs) {
+  const Grid g(6);
+  const Work_mesh in = g.mesh();
+  DAQM::Quad_cleanup_report r;
+  const Work_mesh out = Cleanup(in, onto_plane).run(10, r);
+  EXPECT_EQ(r.doublets + r.diagonal_collapses + r.edge_rotations + r.vertex_splits, 0u);
+  EXPECT_EQ(r.valence_energy_before, 0);
+  ASSERT_EQ(out.number_of_vertices(), in.number_of_vertices());
+  // A regular grid is a fixed point of the relaxation.
+  for (auto v : out.vertices()) EXPECT_LT(CGAL::squared_distance(out.point(v), in.point(v)), 1e-20);
+}
+
+TEST(QuadCleanup, RemovesAnInjectedDoublet) {
+  Grid g(5);
+  // Quad (a, b, c, d) cut in two by a vertex v joined to a and c only.
+  const Quad q = g.quads[g.quad_at(2, 2)];
+  const std::uint32_t v = std::uint32_t(g.points.size());
+  g.points.emplace_back(2.5, 2.5, 0.);
+  g.quads[g.quad_at(2, 2)] = {q[0], q[1], q[2], v};
+  g.quads.push_back({q[0], v, q[2], q[3]});
+  const Work_mesh in = g.mesh();
+  ASSERT_EQ(irregular_interior(in), 3u);  // v (2) and a, c (5)
+  DAQM::Quad_cleanup_report r;
+  const Work_mesh out = Cleanup(in, onto_plane).run(10, r);
+  EXPECT_FALSE(r.reverted);
+  // Either the doublet goes, or v merges with b across their quad: both give the grid back.
+  EXPECT_EQ(r.doublets + r.diagonal_collapses, 1u);
+  EXPECT_EQ(out.number_of_faces(), 25u);
+  EXPECT_EQ(irregular_interior(out), 0u);
+  EXPECT_EQ(r.valence_energy_after, 0);
+  EXPECT_EQ(euler(out), euler(in));
+  EXPECT_EQ(border_halfedges(out), border_halfedges(in));
+}
+
+TEST(QuadCleanup, TurnsBackARotatedEdge) {
+  Grid g(6);
+  // The edge between quads (2,2) and (3,2) turned: its ends drop to valence 3,
+  // the new diagonal's ends rise to 5.
+  const Quad q1 = g.quads[g.quad_at(2, 2)], q2 = g.quads[g.quad_at(3, 2)];
+  // q1 = (p, a, b, s) with the shared edge a-b (right side), q2 = (a, x, y, b).
+  const std::uint32_t p = q1[0], a = q1[1], b = q1[2], s = q1[3], x = q2[1], y = q2[2];
+  g.quads[g.quad_at(2, 2)] = {p, a, x, s};   // hexagon p a x y b s, diagonal s-x
+  g.quads[g.quad_at(3, 2)] = {s, x, y, b};
+  const Work_mesh in = g.mesh();
+  ASSERT_EQ(irregular_interior(in), 4u);
+  DAQM::Quad_cleanup_report r;
+  const Work_mesh out = Cleanup(in, onto_plane).run(0, r);
+  EXPECT_FALSE(r.reverted);
+  EXPECT_GE(r.edge_rotations, 1u);
+  EXPECT_EQ(irregular_interior(out), 0u);
+  EXPECT_EQ(out.number_of_faces(), in.number_of_faces());
+  EXPECT_EQ(euler(out), euler(in));
+}
+
+TEST(QuadCleanup, FixedBoundaryAndTopologyOnSharedSets) {
+  const std::string dir = shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
+  for (const std::string set : {"cheburashka", "samba"}) {
+    if (!std::filesystem::is_directory(dir + "/" + set)) continue;
+    const Poses poses = DAQM::read_pose_set({dir + "/" + set + "/0000.obj"});
+    Mesh raw, clean;
+    const auto common = DAQM::parameters::number_of_output_faces(3000., DAQM::parameters::extremal_combiner(DAQM::Reference_combiner()));
+    DAQM::quadrangulate_poses(poses.reference_mesh(), poses, raw, DAQM::parameters::quad_cleanup(false, common));
+    const auto r = DAQM::quadrangulate_poses(poses.reference_mesh(), poses, clean, common);
+    EXPECT_FALSE(r.report.cleanup.reverted) << set;
+    EXPECT_LT(r.report.cleanup.valence_energy_after, r.report.cleanup.valence_energy_before) << set;
+    std::size_t irregular[2] = {0, 0};
+    int k = 0;
+    for (const Mesh* m : {&raw, &clean}) {
+      for (Vertex v : m->vertices()) irregular[k] += !m->is_border(v) && CGAL::degree(v, *m) != 4;
+      ++k;
+    }
+    EXPECT_LT(irregular[1], irregular[0]) << set;
+    const auto shape_raw = DAQM::quad_shape_statistics(raw, raw.points());
+    const auto shape_clean = DAQM::quad_shape_statistics(clean, clean.points());
+    EXPECT_GT(shape_clean.scaled_jacobian_p5, shape_raw.scaled_jacobian_p5 + 0.02) << set;
+    EXPECT_NEAR(double(clean.number_of_faces()), 3000., 0.05 * 3000.) << set;
+    EXPECT_EQ(DAQM::count_mesh_elements(clean).quads, clean.number_of_faces()) << set;
+    EXPECT_EQ(long(clean.number_of_vertices()) - long(clean.number_of_edges()) + long(clean.number_of_faces()), 2) << set;
+  }
+}
