@@ -61,14 +61,17 @@ public:
     if (!read_input()) return m_input;
     report.valence_energy_before = valence_energy();
     // Greedy descent first, then pairs of changes: a first change that does
-    // not lower the energy (a valence-3/5 pair moved by a rotation) kept only
-    // when a second one next to it then does (the pair meets its opposite, or
-    // a singular vertex).
+    // not lower the energy (a valence-3/5 pair moved by a rotation), or raises
+    // it by up to 2, kept only when a second one next to it then lowers the
+    // pair's total (the 3/5 pair meets its opposite, or a singular vertex).
+    // Measured over 3800/4000/4200 quads, irregular vertices summed, pairs
+    // from gain 0 only -> from gain -2: cheburashka 486 -> 465, cat 945 ->
+    // 910, samba 522 -> 481, horse 585 -> 592, lion 904 -> 912.
     for (int pass = 0; pass < 30 && change_connectivity; ++pass) {
       std::size_t changed = 0;
-      for (int min_gain : {1, 0})
+      for (int min_gain : {1, 0, -2})
         for (std::uint32_t v = 0; v < m_point.size(); ++v) {
-          if (!m_vertex_alive[v] || m_fixed[v] || (min_gain == 0 && valence(v) == 4)) continue;
+          if (!m_vertex_alive[v] || m_fixed[v] || (min_gain <= 0 && valence(v) == 4)) continue;
           for (const Change& c : changes_around(v)) {
             const std::size_t mark = m_log.size();
             const int gain = apply(c, min_gain, report);
