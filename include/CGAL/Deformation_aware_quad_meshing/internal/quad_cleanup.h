@@ -298,14 +298,24 @@ private:
 
   /// A new quad is acceptable when its corners turn the same way as the
   /// surface normal and none is nearly flat (a scaled Jacobian above 0.1).
-  bool good_quad(const Quad& q, const Eigen::Vector3d& normal) const {
+  bool good_quad(const Quad& q, const Eigen::Vector3d& normal) const { return corner_jacobian(q, normal) >= 0.1; }
+  /// Smallest scaled Jacobian of the corners of q against `normal` (-1 for a
+  /// corner of zero length).
+  double corner_jacobian(const Quad& q, const Eigen::Vector3d& normal) const {
+    double worst = 1.;
     for (int k = 0; k < 4; ++k) {
       const Eigen::Vector3d& p = m_point[q[k]];
       const Eigen::Vector3d a = m_point[q[(k + 1) % 4]] - p, b = m_point[q[(k + 3) % 4]] - p;
       const double l = a.norm() * b.norm();
-      if (!(l > 0.) || a.cross(b).dot(normal) < 0.1 * l) return false;
+      worst = std::min(worst, l > 0. ? a.cross(b).dot(normal) / l : -1.);
     }
-    return true;
+    return worst;
+  }
+  /// Worst corner of the quads around v.
+  double worst_corner_around(std::uint32_t v, const Eigen::Vector3d& normal) const {
+    double worst = 1.;
+    for (std::uint32_t f : m_faces_of[v]) worst = std::min(worst, corner_jacobian(m_face[f], normal));
+    return worst;
   }
   /// The surface a change removes (a vertex, an edge's midpoint) must stay
   /// within half an edge of the new quads: a doublet or a collapse at the tip
@@ -540,8 +550,9 @@ private:
   }
 
   /// Jacobi steps toward the mean of the edge neighbours, half way, projected
-  /// onto the surface; a step is taken back where it would fold a quad or move
-  /// farther than `max_move` from where the vertex started (touching sheets).
+  /// onto the surface; a step is taken back where it would fold a quad (or a
+  /// folded one get worse) or move a vertex farther than half an edge from
+  /// where it started (touching sheets).
   std::size_t relax(int iterations) {
     std::vector<char> moved(m_point.size(), 0);
     const std::vector<Eigen::Vector3d> start = m_point;
@@ -564,10 +575,12 @@ private:
       }
       for (std::uint32_t v = 0; v < m_point.size(); ++v) {
         if (next[v] == m_point[v]) continue;
+        // Taken if no quad around v ends below 0.1, or if the worst one
+        // improves (a folded quad of the extraction is unfolded step by step).
+        const double before = worst_corner_around(v, normal[v]);
         std::swap(m_point[v], next[v]);
-        bool ok = true;
-        for (std::uint32_t f : m_faces_of[v]) ok = ok && good_quad(m_face[f], normal[v]);
-        if (ok) moved[v] = 1;
+        const double after = worst_corner_around(v, normal[v]);
+        if (after >= std::min(0.1, before) && (after >= 0.1 || after > before)) moved[v] = 1;
         else std::swap(m_point[v], next[v]);
       }
     }
