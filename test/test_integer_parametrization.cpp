@@ -136,8 +136,7 @@ TEST(IntegerParametrization, TorusIsAlmostAllRegular) {
 TEST(IntegerParametrization, SharedSetsHaveNoPositionSingularityAndFewIrregularVertices) {
   const std::string dir = shared_data_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
-  for (const std::string set : {"cube", "cylinder", "cheburashka", "cat-poses", "lion-poses", "horse-gallop", "samba"}) {
-    if (!std::filesystem::is_directory(dir + "/" + set)) continue;
+  for (const std::string& set : shared_sets_present(dir)) {
     const Poses poses = DAQM::read_pose_set({dir + "/" + set + "/0000.obj"});
     Mesh quad;
     const auto r = DAQM::quadrangulate_poses(
@@ -158,8 +157,7 @@ TEST(IntegerParametrization, SharedSetsHaveNoPositionSingularityAndFewIrregularV
 TEST(CrossField, SalientGuidanceAddsAtMostHalfTheSingularitiesOfNoGuidance) {
   const std::string dir = shared_data_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
-  for (const std::string set : {"cube", "cylinder", "cheburashka", "cat-poses", "lion-poses", "horse-gallop", "samba"}) {
-    if (!std::filesystem::is_directory(dir + "/" + set)) continue;
+  for (const std::string& set : shared_sets_present(dir)) {
     const Poses poses = DAQM::read_pose_set({dir + "/" + set + "/0000.obj"});
     std::size_t count[2];
     for (int guided = 0; guided < 2; ++guided) {

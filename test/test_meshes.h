@@ -140,6 +140,16 @@ inline std::string shared_data_dir() {
   return {};
 }
 
+/// The folders of `names` present in the shared test data `dir` (all seven sets by default).
+inline std::vector<std::string> shared_sets_present(
+    const std::string& dir, const std::vector<std::string>& names = {"cube", "cylinder", "cheburashka", "cat-poses",
+                                                                     "lion-poses", "horse-gallop", "samba"}) {
+  std::vector<std::string> present;
+  for (const std::string& set : names)
+    if (std::filesystem::is_directory(dir + "/" + set)) present.push_back(set);
+  return present;
+}
+
 struct Face_maps {
   Mesh::Property_map<Face, Eigen::Matrix3d> metric;
   Mesh::Property_map<Face, DAQM::Guidance_direction> guidance;

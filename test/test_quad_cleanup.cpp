@@ -117,8 +117,7 @@ TEST(QuadCleanup, TurnsBackARotatedEdge) {
 TEST(QuadCleanup, FixedBoundaryAndTopologyOnSharedSets) {
   const std::string dir = shared_data_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
-  for (const std::string set : {"cheburashka", "samba"}) {
-    if (!std::filesystem::is_directory(dir + "/" + set)) continue;
+  for (const std::string& set : shared_sets_present(dir, {"cheburashka", "samba"})) {
     const Poses poses = DAQM::read_pose_set({dir + "/" + set + "/0000.obj"});
     Mesh raw, clean;
     const auto common = DAQM::parameters::number_of_output_faces(3000., DAQM::parameters::extremal_combiner(DAQM::Reference_combiner()));

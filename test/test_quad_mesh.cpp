@@ -152,8 +152,7 @@ double share_of_faces_with_an_angle_under(const Mesh& m, double degrees) {
 TEST(QuadMesh, SharedPoseSetsGiveValidQuadMeshesInEveryPose) {
   const std::string dir = shared_data_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
-  for (const std::string set : {"cube", "cylinder", "cheburashka", "cat-poses", "lion-poses", "horse-gallop", "samba"}) {
-    if (!std::filesystem::is_directory(dir + "/" + set)) continue;
+  for (const std::string& set : shared_sets_present(dir)) {
     const Poses poses = DAQM::read_pose_set({dir + "/" + set});
     const Mesh& ref = poses.reference_mesh();
     const Topology input = topology(ref);

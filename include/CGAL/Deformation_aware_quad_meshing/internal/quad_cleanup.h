@@ -25,7 +25,7 @@ struct Quad_cleanup_report {
   std::size_t doublets = 0;            ///< interior valence-2 vertices removed (their two quads merged)
   std::size_t diagonal_collapses = 0;  ///< quads collapsed along a diagonal
   std::size_t edge_rotations = 0;      ///< edges turned inside their two quads
-  std::size_t vertex_splits = 0;       ///< vertices of valence 6 or more split by a new quad
+  std::size_t vertex_splits = 0;       ///< vertices of valence 5 or more split by a new quad
   std::size_t passes = 0;
   std::size_t relaxed_vertices = 0;    ///< vertices moved by the tangential relaxation
   long valence_energy_before = 0, valence_energy_after = 0;  ///< sum of (valence - 4)^2, interior vertices
@@ -116,7 +116,6 @@ private:
     std::uint32_t index;
     Quad quad;
     Eigen::Vector3d point;
-    Kind kind;  // the change an entry belongs to (for the report), on its first entry
   };
 
   // --- data ---------------------------------------------------------------
@@ -194,7 +193,7 @@ private:
     m_face_alive.push_back(1);
     const std::uint32_t f = std::uint32_t(m_face.size() - 1);
     for (std::uint32_t v : q) m_faces_of[v].push_back(f);
-    m_log.push_back({Undo::face_added, f, q, {}, Kind::doublet});
+    m_log.push_back({Undo::face_added, f, q, {}});
     return f;
   }
   void remove_face(std::uint32_t f) {
@@ -203,10 +202,10 @@ private:
       auto& l = m_faces_of[v];
       l.erase(std::find(l.begin(), l.end(), f));
     }
-    m_log.push_back({Undo::face_removed, f, m_face[f], {}, Kind::doublet});
+    m_log.push_back({Undo::face_removed, f, m_face[f], {}});
   }
   void move_point(std::uint32_t v, const Eigen::Vector3d& p) {
-    m_log.push_back({Undo::point_moved, v, {}, m_point[v], Kind::doublet});
+    m_log.push_back({Undo::point_moved, v, {}, m_point[v]});
     m_point[v] = p;
   }
   std::uint32_t add_vertex(const Eigen::Vector3d& p) {
@@ -215,12 +214,12 @@ private:
     m_vertex_alive.push_back(1);
     m_inserted.push_back(0);
     m_faces_of.emplace_back();
-    m_log.push_back({Undo::vertex_added, std::uint32_t(m_point.size() - 1), {}, {}, Kind::doublet});
+    m_log.push_back({Undo::vertex_added, std::uint32_t(m_point.size() - 1), {}, {}});
     return std::uint32_t(m_point.size() - 1);
   }
   void remove_vertex(std::uint32_t v) {
     m_vertex_alive[v] = 0;
-    m_log.push_back({Undo::vertex_removed, v, {}, {}, Kind::doublet});
+    m_log.push_back({Undo::vertex_removed, v, {}, {}});
   }
   /// Takes back every edit after `mark` (and the report's count of them).
   void undo(std::size_t mark, Quad_cleanup_report& report) {
@@ -433,7 +432,6 @@ private:
     m_project(0.5 * (m_point[a] + m_point[c]), m, normal);
     const Eigen::Vector3d old_a = m_point[a], old_c = m_point[c];
     std::vector<Quad> changed;
-    const Eigen::Vector3d keep = m_point[a];
     m_point[a] = m;
     bool ok = true;
     for (std::uint32_t g : around) {
@@ -443,7 +441,7 @@ private:
       changed.push_back(r);
     }
     ok = ok && keeps_shape(old_a, changed) && keeps_shape(old_c, changed);
-    m_point[a] = keep;
+    m_point[a] = old_a;
     if (!ok) return no_change;
     for (std::uint32_t g : around) remove_face(g);
     remove_face(f);
