@@ -86,6 +86,30 @@ TEST(IntegerParametrization, OneWrongOffsetMakesADipoleThatTheFlowCancelsWithOne
   EXPECT_EQ(p.lattice.offset[interior], original);
 }
 
+TEST(IntegerParametrization, SingularPointOfAQuarterTurnFaceIsWhereItsTwoChartsAgree) {
+  // One face (0, 1, 2) whose matching turns a quarter on edge (1, 2): v2's
+  // lattice seen from v0 through v1 and seen straight differ by that turn.
+  struct One_face { std::vector<std::array<std::uint32_t, 3>> triangles{{0u, 1u, 2u}}; } d;
+  DAQM::internal::Integer_lattice L;
+  L.edge_vertices = {{0u, 1u}, {1u, 2u}, {0u, 2u}};
+  L.rotation = {0, 1, 0};
+  L.face_edges = {{0u, 1u, 2u}};
+  L.vertex_edge_offsets = {0, 2, 3, 3};
+  L.vertex_edges = {0u, 2u, 1u};
+  L.offset = {{0, 0}, {0, 0}, {0, 0}};  // one lattice point: the singular point is it
+  EXPECT_DOUBLE_EQ(DAQM::internal::singular_point_offset(d, L, 0), 0.);
+  L.offset = {{1, 0}, {0, 0}, {1, 0}};  // both charts put v2 on (1, 0): the point is v2
+  EXPECT_DOUBLE_EQ(DAQM::internal::singular_point_offset(d, L, 0), 0.);
+  // v2 on (1, 0) through v1, on (0, 0) straight: the fixed point of the quarter
+  // turn that maps one chart to the other is the centre (1/2, 1/2) of a cell,
+  // one unit (L1) from the nearest corner; the extraction would get a triangle.
+  L.offset = {{1, 0}, {0, 0}, {0, 0}};
+  EXPECT_DOUBLE_EQ(DAQM::internal::singular_point_offset(d, L, 0), 1.);
+  // Two units apart: the point is the lattice point (0, 1), one step off v0.
+  L.offset = {{1, 0}, {0, 1}, {0, 0}};
+  EXPECT_NEAR(DAQM::internal::singular_point_offset(d, L, 0), 1., 1e-12);
+}
+
 TEST(IntegerParametrization, VertexMovesKeepEveryFaceSumAndRemoveAFlip) {
   Plane_lattice p(20, 0.1);
   // Move one interior vertex two cells along x: the sums stay zero (a move is
@@ -120,6 +144,7 @@ TEST(IntegerParametrization, NoPositionSingularityLeftOnSphereTorusAndOpenCylind
     const auto& ip = r.report.integer_parametrization;
     EXPECT_EQ(ip.position_singularities_after, 0u) << names[k] << " (before: " << ip.position_singularities_before << ")";
     EXPECT_EQ(ip.unresolved_units, 0u) << names[k];
+    EXPECT_EQ(ip.singularities_off_corners, 0u) << names[k] << " (before: " << ip.singularities_off_corners_before << ")";
     EXPECT_EQ(r.report.extraction.triangles + r.report.extraction.other_faces, 0u) << names[k];
     EXPECT_EQ(DAQM::count_mesh_elements(quad).quads, quad.number_of_faces()) << names[k];
   }
@@ -144,12 +169,13 @@ TEST(IntegerParametrization, SharedSetsHaveNoPositionSingularityAndFewIrregularV
         DAQM::parameters::number_of_output_faces(3000., DAQM::parameters::extremal_combiner(DAQM::Reference_combiner())));
     const auto& ip = r.report.integer_parametrization;
     EXPECT_EQ(ip.position_singularities_after, 0u) << set << " (before: " << ip.position_singularities_before << ")";
-    // The target is 10 %, met on five sets; the cat and the lion (about 200
-    // cross singularities each, thin legs and tails) measured 12.6 % and 12.4 %
-    // at 3000 quads, guarded here so that they do not get worse.
-    const bool crowded = set == "cat-poses" || set == "lion-poses";
+    // Nearly every singular point sits on a corner of its face, where the
+    // extraction puts the irregular vertex (the few left are where no
+    // partner was found).
+    EXPECT_LE(double(ip.singularities_off_corners), 0.05 * double(ip.cross_singular_faces) + 2.)
+        << set << " (before: " << ip.singularities_off_corners_before << " of " << ip.cross_singular_faces << ")";
     const std::size_t irregular = irregular_interior_vertices(quad);
-    EXPECT_LT(double(irregular), (crowded ? 0.14 : 0.10) * double(quad.number_of_vertices()))
+    EXPECT_LT(double(irregular), 0.10 * double(quad.number_of_vertices()))
         << set << ": " << irregular << " of " << quad.number_of_vertices();
   }
 }

@@ -80,7 +80,9 @@ void run_remesh(const Remesh_options& o) {
                                     {"unit_moves", ip.unit_moves}, {"edge_changes", ip.edge_changes},
                                     {"unresolved_units", ip.unresolved_units}, {"vertex_moves", ip.vertex_moves}, {"long_edges_before", ip.long_edges_before},
                                     {"long_edges", ip.long_edges}, {"flipped_faces_before", ip.flipped_faces_before},
-                                    {"flipped_faces", ip.flipped_faces}};
+                                    {"flipped_faces", ip.flipped_faces},
+                                    {"singularities_off_corners_before", ip.singularities_off_corners_before},
+                                    {"singularities_off_corners", ip.singularities_off_corners}};
     const auto& x = r.extraction;
     j["extraction"] = {{"quads", x.quads}, {"triangles", x.triangles}, {"other_faces", x.other_faces},
                        {"collapsed_edges", x.collapsed_edges}, {"refused_collapses", x.refused_collapses},

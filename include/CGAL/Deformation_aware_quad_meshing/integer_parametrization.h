@@ -20,19 +20,32 @@ namespace internal {
 /// (Huang et al. 2018), searched on faces x 4 unit directions so that the
 /// matchings (quarter turns on cut edges) are followed exactly, which a plain
 /// network on u and v separately cannot do. A unit is absorbed by a face whose
-/// residual it cancels, by a cross-singular face, or by a boundary edge along
-/// the boundary's lattice line. The cost of changing an edge offset is the
+/// residual it cancels, by a boundary edge along the boundary's lattice line,
+/// or by a cross-singular face. The cost of changing an edge offset is the
 /// increase of its squared rounding error in lattice units (the g-norm over h):
 /// corrections land where the position field was least sure.
+///
+/// A cross-singular face is where the quad mesh gets an irregular vertex, and
+/// the extraction can put that vertex only on one of the face's corners. So a
+/// unit that brings the face's singular point nearer a corner is absorbed for
+/// free; one that takes it away costs `singular_penalty` more (on the shared
+/// sets, 30 gave the fewest irregular vertices: without the penalty 1.5 to 2.4 x
+/// QuadriFlow's, with an infinite one a box whose side is not a whole number of
+/// cells gets a sheared strip along its edges). Paths never pass through a
+/// singular face. After the residuals, each singular face whose point is
+/// still off its corners sends units of its own, to another such face or a
+/// boundary. Every move lowers the sum of |residual| plus the singular
+/// points' distances to their corners, so the loop ends.
 template <typename Domain>
 void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrization_report& report,
-                      std::size_t max_settled = 200000) {
+                      double singular_penalty = 30., std::size_t max_settled = 200000) {
   const std::size_t nf = d.number_of_faces();
   const auto& T = d.triangles;
   const Lattice_defects before = lattice_defects(d, L);
   report.position_singularities_before = before.position_singular;
   report.flipped_faces_before = before.flipped;
   report.long_edges_before = before.long_edges;
+  report.singularities_off_corners_before = before.singular_off_corners;
   std::vector<Eigen::Vector2i> r(nf, Eigen::Vector2i::Zero());
   for (std::size_t f = 0; f < nf; ++f)
     if (!L.cross_singular[f]) r[f] = L.residual(T, f);
@@ -67,25 +80,53 @@ void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrizati
       if (L.face_edges[std::size_t(g)][j] == e) { slot = j; return g; }
     return -1;
   };
+  // Degenerate faces are marked cross-singular too and take any unit.
+  auto singular = [&](std::size_t f) { return L.cross_singular[f] && !d.degenerate[f]; };
+  auto offset_after = [&](std::size_t f, std::uint32_t e, const Eigen::Vector2i& delta) {
+    L.offset[e] += delta;
+    const double o = singular_point_offset(d, L, f);
+    L.offset[e] -= delta;
+    return o;
+  };
+  constexpr std::uint32_t no_edge = std::uint32_t(-1);
   struct Step { std::uint32_t state; std::uint32_t edge; Eigen::Vector2i delta; };
   std::vector<double> dist;
   std::vector<Step> from;
   std::vector<std::uint32_t> touched;
   using Item = std::pair<double, std::uint32_t>;
-  for (std::size_t source = 0; source < nf; ++source) {
-    // Each move takes one unit off the source; the bound only guards against a cycle.
-    for (int moves = 0; !L.cross_singular[source] && r[source] != Eigen::Vector2i::Zero(); ++moves) {
-      if (moves > 4 * r[source].cwiseAbs().sum() + 8) { ++report.unresolved_units; break; }
-      const Eigen::Vector2i u = r[source].x() != 0 ? Eigen::Vector2i(r[source].x() > 0 ? 1 : -1, 0)
-                                                   : Eigen::Vector2i(0, r[source].y() > 0 ? 1 : -1);
+  auto needs_move = [&](std::size_t f, double& size) {
+    if (singular(f)) { size = singular_point_offset(d, L, f); return size > 1e-9; }
+    if (L.cross_singular[f]) return false;
+    size = double(r[f].cwiseAbs().sum());
+    return size > 0.;
+  };
+  for (std::size_t i = 0; i < 2 * nf; ++i) {  // residuals first, then singular points
+    const std::size_t source = i % nf;
+    double size = 0.;
+    if ((i < nf) == singular(source) || !needs_move(source, size)) continue;
+    const bool singular_source = singular(source);
+    const int bound = int(4. * size) + 8;  // each move takes at least half a unit off; the bound only guards against a cycle
+    for (int moves = 0; needs_move(source, size); ++moves) {
+      if (moves > bound) { ++report.unresolved_units; break; }
       if (dist.empty()) { dist.assign(4 * nf, std::numeric_limits<double>::infinity()); from.resize(4 * nf); }
       std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
-      const std::uint32_t start = std::uint32_t(4 * source + unit_index(u));
-      dist[start] = 0.;
-      touched.push_back(start);
-      heap.push({0., start});
+      // A residual leaves in the direction of one of its units; a singular
+      // point may leave in any direction that brings it nearer a corner.
+      std::vector<std::uint32_t> starts;
+      if (singular_source)
+        for (std::uint32_t i = 0; i < 4; ++i) starts.push_back(std::uint32_t(4 * source + i));
+      else
+        starts.push_back(std::uint32_t(4 * source + unit_index(r[source].x() != 0
+                                                                   ? Eigen::Vector2i(r[source].x() > 0 ? 1 : -1, 0)
+                                                                   : Eigen::Vector2i(0, r[source].y() > 0 ? 1 : -1))));
+      for (std::uint32_t st : starts) {
+        dist[st] = 0.;
+        from[st] = {st, no_edge, Eigen::Vector2i::Zero()};
+        touched.push_back(st);
+        heap.push({0., st});
+      }
       std::int64_t goal = -1;        // state reached
-      Step sink{0, std::uint32_t(-1), Eigen::Vector2i::Zero()};  // boundary edge absorbing at goal
+      Step sink{0, no_edge, Eigen::Vector2i::Zero()};  // boundary edge absorbing at goal
       double goal_cost = std::numeric_limits<double>::infinity();
       std::size_t settled = 0;
       while (!heap.empty()) {
@@ -95,15 +136,26 @@ void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrizati
         if (++settled > max_settled) break;
         const std::size_t f = s / 4;
         const Eigen::Vector2i w = units[s % 4];
-        if (s != start) {
-          const bool absorbs = L.cross_singular[f] || (r[f] + w).cwiseAbs().sum() < r[f].cwiseAbs().sum();
-          if (absorbs) { goal = s; goal_cost = c; sink.edge = std::uint32_t(-1); break; }
+        const bool at_start = f == source;
+        if (!at_start) {
+          bool absorbs = false;
+          if (singular(f))
+            absorbs = offset_after(f, from[s].edge, from[s].delta) < singular_point_offset(d, L, f) - 1e-9;
+          else
+            absorbs = L.cross_singular[f] || (r[f] + w).cwiseAbs().sum() < r[f].cwiseAbs().sum();
+          if (absorbs) { goal = s; goal_cost = c; sink.edge = no_edge; break; }
+          if (singular(f)) {
+            if (!singular_source && c + singular_penalty < goal_cost) { goal = s; goal_cost = c + singular_penalty; sink.edge = no_edge; }
+            continue;
+          }
         }
+        const double source_offset = singular_source && at_start ? singular_point_offset(d, L, f) : 0.;
         for (int k = 0; k < 3; ++k) {
           const std::uint32_t e = L.face_edges[f][k];
           const Eigen::Matrix2i A = L.slot_map(T, f, k);
           const Eigen::Vector2i delta = -(A.transpose() * w);
           if (L.feature[e] && !along_feature(e, delta)) continue;
+          if (singular_source && at_start && offset_after(f, e, delta) >= source_offset - 1e-9) continue;
           int slot = 0;
           const std::int64_t g = across(f, k, slot);
           const double cost = c + change_cost(e, delta, f, g);
@@ -112,6 +164,7 @@ void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrizati
             if (cost < goal_cost) { goal = s; goal_cost = cost; sink = {s, e, delta}; }
             continue;
           }
+          if (std::size_t(g) == source) continue;
           const Eigen::Vector2i w2 = L.slot_map(T, std::size_t(g), slot) * delta;  // added to g's sum
           const std::uint32_t s2 = std::uint32_t(4 * std::size_t(g) + unit_index(w2));
           if (cost < dist[s2]) {
@@ -124,15 +177,17 @@ void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrizati
       }
       if (goal < 0) {
         ++report.unresolved_units;
-        r[source] -= u;  // leave it: the extraction mends the face locally
         for (std::uint32_t s : touched) dist[s] = std::numeric_limits<double>::infinity();
         touched.clear();
+        if (singular_source) break;
+        r[source] -= r[source].x() != 0 ? Eigen::Vector2i(r[source].x() > 0 ? 1 : -1, 0)
+                                        : Eigen::Vector2i(0, r[source].y() > 0 ? 1 : -1);  // leave it: the extraction mends the face locally
         continue;
       }
       // Apply the path: every crossed edge changes by its delta.
       std::vector<std::size_t> faces_on_path;
-      if (sink.edge != std::uint32_t(-1)) { L.offset[sink.edge] += sink.delta; ++report.edge_changes; }
-      for (std::uint32_t s = std::uint32_t(goal); s != start; s = from[s].state) {
+      if (sink.edge != no_edge) { L.offset[sink.edge] += sink.delta; ++report.edge_changes; }
+      for (std::uint32_t s = std::uint32_t(goal); from[s].edge != no_edge; s = from[s].state) {
         L.offset[from[s].edge] += from[s].delta;
         ++report.edge_changes;
         faces_on_path.push_back(s / 4);
@@ -153,6 +208,7 @@ void count_lattice_defects(const Domain& d, const Integer_lattice& L, Integer_pa
   report.position_singularities_after = after.position_singular;
   report.flipped_faces = after.flipped;
   report.long_edges = after.long_edges;
+  report.singularities_off_corners = after.singular_off_corners;
 }
 
 /// Removes flips (faces whose integer triangle has negative area) and long
@@ -173,6 +229,8 @@ void remove_flips(const Domain& d, Integer_lattice& L, Integer_parametrization_r
     for (std::size_t k = d.vertex_face_offsets[v]; k < d.vertex_face_offsets[v + 1]; ++k) {
       const std::size_t f = d.vertex_faces[k];
       if (!L.cross_singular[f] && L.integer_area(T, f) < 0) b += 100.;
+      // A move must not take a singular point off the corners.
+      if (L.cross_singular[f] && !d.degenerate[f]) b += 100. * singular_point_offset(d, L, f);
     }
     for (std::uint32_t e : vertex_edges[v]) {
       if (L.offset[e].cwiseAbs().maxCoeff() > 1) b += 100.;

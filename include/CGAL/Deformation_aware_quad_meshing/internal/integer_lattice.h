@@ -26,6 +26,11 @@ struct Integer_parametrization_report {
   /// triangle has negative area, before and after the correction.
   std::size_t long_edges_before = 0, long_edges = 0;
   std::size_t flipped_faces_before = 0, flipped_faces = 0;
+  /// Cross-singular faces whose singular point (the fixed point of the
+  /// lattice holonomy around the face) is not one of the face's corners: the
+  /// quad mesh's irregular vertex there has no reference vertex to sit on, so
+  /// the extraction leaves a non-quad to mend. Before and after the correction.
+  std::size_t singularities_off_corners_before = 0, singularities_off_corners = 0;
 };
 
 namespace internal {
@@ -194,14 +199,40 @@ Integer_lattice build_integer_lattice(const Domain& d, const Hierarchy_level& fi
 /// Defects of an integer lattice: position-singular and flipped faces (cross-singular
 /// faces are not counted), and edges with an offset component beyond one cell.
 struct Lattice_defects {
-  std::size_t position_singular = 0, flipped = 0, long_edges = 0;
+  std::size_t position_singular = 0, flipped = 0, long_edges = 0, singular_off_corners = 0;
 };
+
+/// How far the singular point of cross-singular face f is from the nearest of
+/// its corners, in lattice units (L1 norm, 0 when it is a corner); the point
+/// solves pos_A + R_A y = pos_B + R_B y for v2's coordinates y, where A goes
+/// from v0 through v1 to v2 and B straight from v0 to v2.
+template <typename Domain>
+double singular_point_offset(const Domain& d, const Integer_lattice& L, std::size_t f) {
+  const auto& t = d.triangles[f];
+  const Eigen::Vector2i u = L.slot_map(d.triangles, f, 0) * L.offset[L.face_edges[f][0]];
+  const Eigen::Vector2i pos_a = u + L.slot_map(d.triangles, f, 1) * L.offset[L.face_edges[f][1]];
+  const Eigen::Vector2i pos_b = -(L.slot_map(d.triangles, f, 2) * L.offset[L.face_edges[f][2]]);
+  const std::array<std::uint32_t, 3> v = t;
+  const Eigen::Matrix2d ra = quarter_rotation(L.to_first(v[0], v[1]) + L.to_first(v[1], v[2])).cast<double>();
+  const Eigen::Matrix2d rb = quarter_rotation(L.to_first(v[0], v[2])).cast<double>();
+  const Eigen::Matrix2d m = ra - rb;
+  if (std::abs(m.determinant()) < 0.5) return 0.;  // no holonomy (a degenerate face)
+  const Eigen::Vector2d y = m.inverse() * (pos_b - pos_a).cast<double>();
+  const Eigen::Vector2d x = pos_b.cast<double>() + rb * y;
+  double best = x.lpNorm<1>();
+  best = std::min(best, (x - u.cast<double>()).lpNorm<1>());
+  best = std::min(best, (x - pos_b.cast<double>()).lpNorm<1>());
+  return best;
+}
 
 template <typename Domain>
 Lattice_defects lattice_defects(const Domain& d, const Integer_lattice& L) {
   Lattice_defects n;
   for (std::size_t f = 0; f < d.number_of_faces(); ++f) {
-    if (L.cross_singular[f]) continue;
+    if (L.cross_singular[f]) {
+      if (!d.degenerate[f] && singular_point_offset(d, L, f) > 1e-9) ++n.singular_off_corners;
+      continue;
+    }
     if (L.residual(d.triangles, f) != Eigen::Vector2i::Zero()) ++n.position_singular;
     if (L.integer_area(d.triangles, f) < 0) ++n.flipped;
   }
