@@ -131,7 +131,9 @@ TEST(QuadCleanup, FixedBoundaryAndTopologyOnSharedSets) {
       for (Vertex v : m->vertices()) irregular[k] += !m->is_border(v) && CGAL::degree(v, *m) != 4;
       ++k;
     }
-    EXPECT_LT(irregular[1], irregular[0]) << set;
+    // Measured at 3000 quads: cheburashka 113 -> 71, samba 191 -> 67 (before
+    // folded knots could be untied, at 4000: 184 -> 142 and 228 -> 133).
+    EXPECT_LT(double(irregular[1]), 0.7 * double(irregular[0])) << set << ": " << irregular[0] << " -> " << irregular[1];
     const auto shape_raw = DAQM::quad_shape_statistics(raw, raw.points());
     const auto shape_clean = DAQM::quad_shape_statistics(clean, clean.points());
     EXPECT_GT(shape_clean.scaled_jacobian_p5, shape_raw.scaled_jacobian_p5 + 0.02) << set;

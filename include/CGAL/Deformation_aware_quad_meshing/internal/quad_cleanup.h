@@ -296,8 +296,18 @@ private:
   }
 
   /// A new quad is acceptable when its corners turn the same way as the
-  /// surface normal and none is nearly flat (a scaled Jacobian above 0.1).
-  bool good_quad(const Quad& q, const Eigen::Vector3d& normal) const { return corner_jacobian(q, normal) >= 0.1; }
+  /// surface normal and none is nearly flat (a scaled Jacobian above 0.1),
+  /// or, where the quads it replaces were worse already (folded by the
+  /// extraction at a part thinner than a cell), when it is no worse than the
+  /// worst of them: such a knot can then be untied.
+  bool good_quad(const Quad& q, const Eigen::Vector3d& normal, double replaced_worst = 1.) const {
+    return corner_jacobian(q, normal) >= std::min(0.1, replaced_worst);
+  }
+  double worst_corner_of(const std::vector<std::uint32_t>& faces, const Eigen::Vector3d& normal) const {
+    double worst = 1.;
+    for (std::uint32_t f : faces) worst = std::min(worst, corner_jacobian(m_face[f], normal));
+    return worst;
+  }
   /// Smallest scaled Jacobian of the corners of q against `normal` (-1 for a
   /// corner of zero length).
   double corner_jacobian(const Quad& q, const Eigen::Vector3d& normal) const {
@@ -311,11 +321,7 @@ private:
     return worst;
   }
   /// Worst corner of the quads around v.
-  double worst_corner_around(std::uint32_t v, const Eigen::Vector3d& normal) const {
-    double worst = 1.;
-    for (std::uint32_t f : m_faces_of[v]) worst = std::min(worst, corner_jacobian(m_face[f], normal));
-    return worst;
-  }
+  double worst_corner_around(std::uint32_t v, const Eigen::Vector3d& normal) const { return worst_corner_of(m_faces_of[v], normal); }
   /// The surface a change removes (a vertex, an edge's midpoint) must stay
   /// within half an edge of the new quads: a doublet or a collapse at the tip
   /// of an ear would cut the tip off.
@@ -432,12 +438,15 @@ private:
     m_project(0.5 * (m_point[a] + m_point[c]), m, normal);
     const Eigen::Vector3d old_a = m_point[a], old_c = m_point[c];
     std::vector<Quad> changed;
+    std::vector<std::uint32_t> replaced = around;
+    replaced.push_back(f);
+    const double replaced_worst = worst_corner_of(replaced, normal);
     m_point[a] = m;
     bool ok = true;
     for (std::uint32_t g : around) {
       Quad r = m_face[g];
       for (auto& w : r) if (w == c) w = a;
-      ok = ok && good_quad(r, normal);
+      ok = ok && good_quad(r, normal, replaced_worst);
       changed.push_back(r);
     }
     ok = ok && keeps_shape(old_a, changed) && keeps_shape(old_c, changed);
@@ -484,7 +493,8 @@ private:
     const Quad n1 = best == 0 ? Quad{c, d, a, e} : Quad{d, a, e, g};
     const Quad n2 = best == 0 ? Quad{e, g, b, c} : Quad{g, b, c, d};
     const Eigen::Vector3d normal = normal_of({f1, f2});
-    if (!good_quad(n1, normal) || !good_quad(n2, normal) || !keeps_shape(0.5 * (m_point[a] + m_point[b]), {n1, n2}))
+    const double replaced_worst = worst_corner_of({f1, f2}, normal);
+    if (!good_quad(n1, normal, replaced_worst) || !good_quad(n2, normal, replaced_worst) || !keeps_shape(0.5 * (m_point[a] + m_point[b]), {n1, n2}))
       return no_change;
     remove_face(f1);
     remove_face(f2);
@@ -519,6 +529,7 @@ private:
       return Eigen::Vector3d(c / double(4 * fs.size()));
     };
     const Eigen::Vector3d normal = normal_of(order), old = m_point[v];
+    const double replaced_worst = worst_corner_of(order, normal);
     Eigen::Vector3d pv, pw, nn;
     m_project(0.5 * (old + centre(kept)), pv, nn);
     m_project(0.5 * (old + centre(moved)), pw, nn);
@@ -528,11 +539,11 @@ private:
     move_point(v, pv);
     std::vector<Quad> changed;
     const Quad split{v, pi, w, pj};
-    bool ok = good_quad(split, normal);
+    bool ok = good_quad(split, normal, replaced_worst);
     for (std::uint32_t f : order) {
       Quad r = m_face[f];
       if (std::find(moved.begin(), moved.end(), f) != moved.end()) for (auto& x : r) if (x == v) x = w;
-      ok = ok && good_quad(r, normal);
+      ok = ok && good_quad(r, normal, replaced_worst);
       changed.push_back(r);
     }
     if (!ok) {
