@@ -94,6 +94,10 @@ void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrizati
   std::vector<Step> from;
   std::vector<std::uint32_t> touched;
   using Item = std::pair<double, std::uint32_t>;
+  // The unit a residual sends first: along x while it has an x part.
+  auto leading_unit = [](const Eigen::Vector2i& w) {
+    return w.x() != 0 ? Eigen::Vector2i(w.x() > 0 ? 1 : -1, 0) : Eigen::Vector2i(0, w.y() > 0 ? 1 : -1);
+  };
   auto needs_move = [&](std::size_t f, double& size) {
     if (singular(f)) { size = singular_point_offset(d, L, f); return size > 1e-9; }
     if (L.cross_singular[f]) return false;
@@ -116,9 +120,7 @@ void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrizati
       if (singular_source)
         for (std::uint32_t i = 0; i < 4; ++i) starts.push_back(std::uint32_t(4 * source + i));
       else
-        starts.push_back(std::uint32_t(4 * source + unit_index(r[source].x() != 0
-                                                                   ? Eigen::Vector2i(r[source].x() > 0 ? 1 : -1, 0)
-                                                                   : Eigen::Vector2i(0, r[source].y() > 0 ? 1 : -1))));
+        starts.push_back(std::uint32_t(4 * source + unit_index(leading_unit(r[source]))));
       for (std::uint32_t st : starts) {
         dist[st] = 0.;
         from[st] = {st, no_edge, Eigen::Vector2i::Zero()};
@@ -180,8 +182,7 @@ void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrizati
         for (std::uint32_t s : touched) dist[s] = std::numeric_limits<double>::infinity();
         touched.clear();
         if (singular_source) break;
-        r[source] -= r[source].x() != 0 ? Eigen::Vector2i(r[source].x() > 0 ? 1 : -1, 0)
-                                        : Eigen::Vector2i(0, r[source].y() > 0 ? 1 : -1);  // leave it: the extraction mends the face locally
+        r[source] -= leading_unit(r[source]);  // leave it: the extraction mends the face locally
         continue;
       }
       // Apply the path: every crossed edge changes by its delta.
