@@ -2,11 +2,17 @@
 // generated 200k-face mesh at 10 000 quads and on every set of ../shared/data
 // (skipped when absent), next to Instant Meshes and QuadriFlow when
 // INSTANT_MESHES / QUADRIFLOW name their programs (peer_remesher.h). Prints a
-// Markdown table; run by hand, timings are noisy.
+// Markdown table; run by hand, timings are noisy. `--large` adds the same arm
+// after three subdivisions (850k faces, for growth with input size), `--no-sets`
+// skips the shared sets. Peak memory is this process's highest resident size so
+// far, so rows go from small to large (a peer's would need its own process
+// accounting: a child forked from here starts with this process's pages).
 #include <CGAL/deformation_aware_quad_meshing.h>
 
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <sys/resource.h>
 
 #include <chrono>
 #include <cstdio>
@@ -23,6 +29,12 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
+double peak_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_maxrss) / 1024.;  // kilobytes on Linux
+}
+
 long euler(const Mesh& m) { return long(m.number_of_vertices()) - long(m.number_of_edges()) + long(m.number_of_faces()); }
 
 void row(const std::string& name, const DAQM::Pose_set<>& poses, double faces, const char* combine) {
@@ -37,9 +49,9 @@ void row(const std::string& name, const DAQM::Pose_set<>& poses, double faces, c
   const DAQM::Mesh_element_counts c = DAQM::count_mesh_elements(quad);
   const bool valid = CGAL::is_valid_polygon_mesh(quad) && c.non_manifold_vertices == 0 &&
                      c.euler_characteristic == euler(ref) && c.quads == c.faces;
-  std::printf("| %s | %zu x %zu | %s | %.0f | %zu | %zu | %s | %.2f | %.2f | %.2f | %.2f |", name.c_str(),
+  std::printf("| %s | %zu x %zu | %s | %.0f | %zu | %zu | %s | %.2f | %.2f | %.2f | %.2f | %.0f |", name.c_str(),
               ref.number_of_faces(), poses.number_of_poses(), combine, faces, c.faces, c.irregular_vertices, valid ? "yes" : "NO",
-              r.report.seconds_metric, r.report.seconds_fields, r.report.seconds_extraction, total);
+              r.report.seconds_metric, r.report.seconds_fields, r.report.seconds_extraction, total, peak_mb());
   for (const auto& p : daqm_bench::peer_remeshers) {
     if (!daqm_bench::peer_available(p)) continue;
     Mesh peer;
@@ -58,26 +70,35 @@ void row(const std::string& name, const DAQM::Pose_set<>& poses, double faces, c
 
 } // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  bool large = false, sets = true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--large") large = true;
+    else if (a == "--no-sets") sets = false;
+    else { std::fprintf(stderr, "bench_remesh: unknown argument %s (--large, --no-sets)\n", argv[i]); return 2; }
+  }
   std::string peer_columns, peer_rule;
   for (const auto& p : daqm_bench::peer_remeshers)
     if (daqm_bench::peer_available(p)) {
       peer_columns += std::string(" ") + p.name + " |";
       peer_rule += "---|";
     }
-  std::printf("| set | faces x poses | combine | target | quads | irregular | valid | metric s | fields s | extraction s | total s |%s\n",
+  std::printf("| set | faces x poses | combine | target | quads | irregular | valid | metric s | fields s | extraction s | total s | peak MB |%s\n",
               peer_columns.c_str());
-  std::printf("|---|---|---|---:|---:|---:|---|---:|---:|---:|---:|%s\n", peer_rule.c_str());
-  {
-    // The generated case: the example arm, finer rings, two Loop subdivisions (213k faces), one pose.
+  std::printf("|---|---|---|---:|---:|---:|---|---:|---:|---:|---:|---:|%s\n", peer_rule.c_str());
+  // The generated case: the example arm, finer rings, two Loop subdivisions
+  // (213k faces; three: 850k), one pose, at the same output count.
+  for (int iterations = 2; iterations <= (large ? 3 : 2); ++iterations) {
     DAQM::Arm_example a;
     a.around = 64;
     a.along = 80;
     Mesh m = DAQM::make_arm_poses(1, a).reference_mesh();
-    CGAL::Subdivision_method_3::Loop_subdivision(m, CGAL::parameters::number_of_iterations(2));
+    CGAL::Subdivision_method_3::Loop_subdivision(m, CGAL::parameters::number_of_iterations(iterations));
     const DAQM::Pose_set<> single(m, "loop arm");
-    row("arm, Loop x2", single, 10000., "reference");
+    row("arm, Loop x" + std::to_string(iterations), single, 10000., "reference");
   }
+  if (!sets) return 0;
   const char* env = std::getenv("DAQM_DATA_DIR");
   const std::string dir = env ? env : DAQM_DEFAULT_DATA_DIR;
   if (!std::filesystem::is_directory(dir)) {
