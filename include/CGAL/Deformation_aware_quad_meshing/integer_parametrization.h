@@ -80,8 +80,7 @@ void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrizati
       if (L.face_edges[std::size_t(g)][j] == e) { slot = j; return g; }
     return -1;
   };
-  // Degenerate faces are marked cross-singular too and take any unit.
-  auto singular = [&](std::size_t f) { return L.cross_singular[f] && !d.degenerate[f]; };
+  auto singular = [&](std::size_t f) { return has_singular_point(d, L, f); };
   auto offset_after = [&](std::size_t f, std::uint32_t e, const Eigen::Vector2i& delta) {
     L.offset[e] += delta;
     const double o = singular_point_offset(d, L, f);
@@ -118,7 +117,7 @@ void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrizati
       // point may leave in any direction that brings it nearer a corner.
       std::vector<std::uint32_t> starts;
       if (singular_source)
-        for (std::uint32_t i = 0; i < 4; ++i) starts.push_back(std::uint32_t(4 * source + i));
+        for (std::uint32_t k = 0; k < 4; ++k) starts.push_back(std::uint32_t(4 * source + k));
       else
         starts.push_back(std::uint32_t(4 * source + unit_index(leading_unit(r[source]))));
       for (std::uint32_t st : starts) {
@@ -231,7 +230,7 @@ void remove_flips(const Domain& d, Integer_lattice& L, Integer_parametrization_r
       const std::size_t f = d.vertex_faces[k];
       if (!L.cross_singular[f] && L.integer_area(T, f) < 0) b += 100.;
       // A move must not take a singular point off the corners.
-      if (L.cross_singular[f] && !d.degenerate[f]) b += 100. * singular_point_offset(d, L, f);
+      if (has_singular_point(d, L, f)) b += 100. * singular_point_offset(d, L, f);
     }
     for (std::uint32_t e : vertex_edges[v]) {
       if (L.offset[e].cwiseAbs().maxCoeff() > 1) b += 100.;

@@ -202,17 +202,23 @@ struct Lattice_defects {
   std::size_t position_singular = 0, flipped = 0, long_edges = 0, singular_off_corners = 0;
 };
 
+/// Whether face f has a singular point: cross-singular and not degenerate
+/// (degenerate faces are marked cross-singular too, so that they take any unit).
+template <typename Domain>
+bool has_singular_point(const Domain& d, const Integer_lattice& L, std::size_t f) {
+  return L.cross_singular[f] && !d.degenerate[f];
+}
+
 /// How far the singular point of cross-singular face f is from the nearest of
 /// its corners, in lattice units (L1 norm, 0 when it is a corner); the point
 /// solves pos_A + R_A y = pos_B + R_B y for v2's coordinates y, where A goes
 /// from v0 through v1 to v2 and B straight from v0 to v2.
 template <typename Domain>
 double singular_point_offset(const Domain& d, const Integer_lattice& L, std::size_t f) {
-  const auto& t = d.triangles[f];
+  const std::array<std::uint32_t, 3> v = d.triangles[f];
   const Eigen::Vector2i u = L.slot_map(d.triangles, f, 0) * L.offset[L.face_edges[f][0]];
   const Eigen::Vector2i pos_a = u + L.slot_map(d.triangles, f, 1) * L.offset[L.face_edges[f][1]];
   const Eigen::Vector2i pos_b = -(L.slot_map(d.triangles, f, 2) * L.offset[L.face_edges[f][2]]);
-  const std::array<std::uint32_t, 3> v = t;
   const Eigen::Matrix2d ra = quarter_rotation(L.to_first(v[0], v[1]) + L.to_first(v[1], v[2])).cast<double>();
   const Eigen::Matrix2d rb = quarter_rotation(L.to_first(v[0], v[2])).cast<double>();
   const Eigen::Matrix2d m = ra - rb;
@@ -230,7 +236,7 @@ Lattice_defects lattice_defects(const Domain& d, const Integer_lattice& L) {
   Lattice_defects n;
   for (std::size_t f = 0; f < d.number_of_faces(); ++f) {
     if (L.cross_singular[f]) {
-      if (!d.degenerate[f] && singular_point_offset(d, L, f) > 1e-9) ++n.singular_off_corners;
+      if (has_singular_point(d, L, f) && singular_point_offset(d, L, f) > 1e-9) ++n.singular_off_corners;
       continue;
     }
     if (L.residual(d.triangles, f) != Eigen::Vector2i::Zero()) ++n.position_singular;
