@@ -39,7 +39,7 @@ struct Grid {
   }
 };
 
-const Cleanup::Projection onto_plane = [](const Eigen::Vector3d& p, Eigen::Vector3d& on, Eigen::Vector3d& n) {
+const Cleanup::Projection onto_plane = [](const Eigen::Vector3d& p, std::uint32_t&, Eigen::Vector3d& on, Eigen::Vector3d& n) {
   on = Eigen::Vector3d(p.x(), p.y(), 0.);
   n = Eigen::Vector3d::UnitZ();
 };

@@ -222,3 +222,100 @@ TEST(QuadMesh, BadRequestsFailClearly) {
   Mesh other = tri;
   EXPECT_THROW(DAQM::deform_to_pose(e, tri, poses.pose_point_map(0), other, other.points()), std::invalid_argument);
 }
+
+namespace {
+
+/// Boundary edges of a polygon mesh as point pairs.
+std::vector<std::array<Eigen::Vector3d, 2>> boundary_segments(const Mesh& m) {
+  std::vector<std::array<Eigen::Vector3d, 2>> s;
+  for (auto h : m.halfedges())
+    if (m.is_border(h)) s.push_back({eig(m.point(m.source(h))), eig(m.point(m.target(h)))});
+  return s;
+}
+
+double distance_to_segments(const Eigen::Vector3d& p, const std::vector<std::array<Eigen::Vector3d, 2>>& segments) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& [a, b] : segments) {
+    const Eigen::Vector3d d = b - a;
+    const double t = d.squaredNorm() > 0. ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0., 1.) : 0.;
+    best = std::min(best, (p - a - t * d).norm());
+  }
+  return best;
+}
+
+double total_length(const std::vector<std::array<Eigen::Vector3d, 2>>& segments) {
+  double l = 0.;
+  for (const auto& [a, b] : segments) l += (b - a).norm();
+  return l;
+}
+
+} // namespace
+
+TEST(QuadMesh, AMouthShutInPoseZeroOpensWithoutQuadsAcrossIt) {
+  // Lips that touch in pose 0: a quad vertex of one lip must not be located
+  // on the other (global closest points cannot tell them apart), or the open
+  // pose fills the mouth with stretched quads. Measured at 4000 quads with
+  // closest-point locating: mouth loop 4.64 against the input's 3.06 in the
+  // open pose, boundary edge midpoints up to 3.9 % of the diagonal off the
+  // input's boundary, Hausdorff 145 x pose 0's.
+  const Poses poses = DAQM::make_mouth_poses(3);
+  const Mesh& ref = poses.reference_mesh();
+  Mesh quad;
+  const auto r = DAQM::quadrangulate_poses(ref, poses, quad, DAQM::parameters::number_of_output_faces(2000.));
+  const Topology t = topology(quad);
+  ASSERT_TRUE(t.valid);
+  EXPECT_EQ(t.quads, t.faces);
+  EXPECT_EQ(t.euler_characteristic, 1);  // a sphere with one hole
+  const DAQM::Quad_mesh_evaluation e = DAQM::evaluate_quad_mesh(ref, poses, quad, r.embedding);
+  for (std::size_t i = 0; i < poses.number_of_poses(); ++i) {
+    Mesh input = ref, moved = quad;
+    for (Vertex v : input.vertices()) input.point(v) = poses.positions(i)[std::size_t(v)];
+    DAQM::deform_to_pose(r.embedding, ref, poses.pose_point_map(i), moved, moved.points());
+    const auto input_boundary = boundary_segments(input), quad_boundary = boundary_segments(moved);
+    const double diag = e.bounding_box_diagonal;
+    double off = 0.;
+    for (const auto& [a, b] : quad_boundary) off = std::max(off, distance_to_segments(0.5 * (a + b), input_boundary));
+    // Chords of the lips: 0.16-0.87 % in the open pose at 1000-4000 quads,
+    // the most where a mouth corner's first edge is 2.5 cells long.
+    EXPECT_LT(off, 0.01 * diag) << "pose " << i;
+    EXPECT_NEAR(total_length(quad_boundary), total_length(input_boundary), 0.05 * total_length(input_boundary)) << "pose " << i;
+  }
+  // Measured 1.7-3.6 x pose 0's Hausdorff distance at 1000-6000 quads: the
+  // chords at the mouth's corners (doc/extraction.md).
+  EXPECT_LT(e.worst.hausdorff_relative, 4. * e.poses[0].hausdorff_relative);
+}
+
+TEST(QuadMesh, SheetProjectionStaysOnTheSheetItStartsOn) {
+  // Two unit squares at the same place, not connected (two sheets touching
+  // everywhere), and a third square beside the first, sharing its edge x = 1.
+  Mesh m;
+  auto square = [&](double x0, std::array<Vertex, 2> left = {}) {
+    const Vertex a = left[0] == Vertex() ? m.add_vertex(Point(x0, 0, 0)) : left[0];
+    const Vertex d = left[1] == Vertex() ? m.add_vertex(Point(x0, 1, 0)) : left[1];
+    const Vertex b = m.add_vertex(Point(x0 + 1, 0, 0)), c = m.add_vertex(Point(x0 + 1, 1, 0));
+    m.add_face(a, b, c);
+    m.add_face(a, c, d);
+    return std::array<Vertex, 2>{b, c};
+  };
+  const auto right_of_first = square(0.);
+  square(0.);            // faces 2, 3: the touching sheet
+  square(1., right_of_first);  // faces 4, 5: the first sheet continued
+  const DAQM::internal::Triangle_domain<Mesh> d(m, m.points());
+  const DAQM::internal::Sheet_projector<Mesh> sheets(d);
+  for (std::uint32_t start : {0u, 1u, 2u, 3u}) {
+    const auto l = sheets.closest(Eigen::Vector3d(0.3, 0.6, 0.2), start);
+    EXPECT_NEAR(l.distance, 0.2, 1e-12);
+    EXPECT_EQ(l.face / 2, start / 2) << "start " << start;  // the same sheet
+    EXPECT_NEAR((l.point - Eigen::Vector3d(0.3, 0.6, 0.)).norm(), 0., 1e-12);
+    const Eigen::Vector3d from_bary = l.barycentric[0] * d.reference_points[d.triangles[l.face][0]] +
+                                      l.barycentric[1] * d.reference_points[d.triangles[l.face][1]] +
+                                      l.barycentric[2] * d.reference_points[d.triangles[l.face][2]];
+    EXPECT_NEAR((from_bary - l.point).norm(), 0., 1e-12);
+  }
+  // A point over the continuation is reached from the first sheet through
+  // shared vertices, not from the second.
+  EXPECT_GE(sheets.closest(Eigen::Vector3d(1.5, 0.5, 0.1), 0).face, 4u);
+  EXPECT_LT(sheets.closest(Eigen::Vector3d(1.5, 0.5, 0.1), 2).face, 4u);
+  // No start face: every face is tried.
+  EXPECT_NEAR(sheets.closest(Eigen::Vector3d(1.5, 0.5, 0.1), std::uint32_t(-1)).distance, 0.1, 1e-12);
+}

@@ -11,18 +11,21 @@ namespace DAQM = CGAL::Deformation_aware_quad_meshing;
 namespace daqm_tool {
 
 void add_example_poses_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("example-poses", "Write the bundled example pose set: a capsule arm bent at the "
-                                                  "elbow and stretched by linear blend skinning");
+  auto* cmd = app.add_subcommand("example-poses", "Write a bundled example pose set: a capsule arm bent at the "
+                                                  "elbow and stretched by linear blend skinning (arm), or a head "
+                                                  "whose mouth, shut in pose 0, opens (mouth)");
   auto out = std::make_shared<std::string>();
   auto poses = std::make_shared<std::size_t>(4);
   auto bend = std::make_shared<double>(DAQM::Arm_example().max_bend_degrees);
+  auto shape = std::make_shared<std::string>("arm");
+  cmd->add_option("--shape", *shape, "Which example")->capture_default_str()->check(CLI::IsMember({"arm", "mouth"}));
   cmd->add_option("--out", *out, "Output folder (files 0000.obj, 0001.obj, ...)")->required();
   cmd->add_option("--poses", *poses, "Number of poses, including the straight reference")->capture_default_str()->check(CLI::Range(1, 10000));
-  cmd->add_option("--bend", *bend, "Elbow angle of the last pose, degrees")->capture_default_str()->check(CLI::Range(0., 170.));
+  cmd->add_option("--bend", *bend, "Elbow angle of the last pose, degrees (arm)")->capture_default_str()->check(CLI::Range(0., 170.));
   cmd->callback([=] {
     DAQM::Arm_example a;
     a.max_bend_degrees = *bend;
-    const auto files = DAQM::write_pose_set(DAQM::make_arm_poses(*poses, a), *out);
+    const auto files = DAQM::write_pose_set(*shape == "mouth" ? DAQM::make_mouth_poses(*poses) : DAQM::make_arm_poses(*poses, a), *out);
     std::cout << "wrote " << files.size() << " poses to " << *out << '\n';
   });
 }

@@ -5,6 +5,7 @@
 #include <CGAL/Deformation_aware_quad_meshing/pose_set.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 namespace CGAL {
@@ -77,6 +78,82 @@ Pose_set<Point> make_arm_poses(std::size_t poses, const Arm_example& a = Arm_exa
       p.emplace_back(y.x(), y.y(), y.z());
     }
     set.add_pose(std::move(p), "arm pose " + std::to_string(i));
+  }
+  return set;
+}
+
+/// Parameters of the second example: a head (a sphere along z) with a mouth,
+/// a slit along the equator facing +x whose two lips coincide in pose 0 and
+/// part in the later poses. The slit is a boundary loop that pose 0 cannot
+/// show: a remesher that joins the lips by closeness fills the open mouth.
+struct Mouth_example {
+  double radius = 1.;
+  int around = 96;                   ///< vertices per latitude ring
+  int rings = 48;                    ///< latitude bands, pole to pole (even)
+  double mouth_half_width = 0.6;     ///< half the mouth's angular width, radians
+  double max_opening = 0.35;         ///< how far each lip moves (along z) in the last pose
+  double lip_falloff = 0.7;          ///< latitude, radians, over which the opening fades
+};
+
+/// The head in `poses` poses: pose 0 with the mouth shut, then opening
+/// linearly to `max_opening`. The lips are separate vertices of one boundary
+/// loop; the mouth's corners are shared.
+template <typename Point = CGAL::Epick::Point_3>
+Pose_set<Point> make_mouth_poses(std::size_t poses, const Mouth_example& a = Mouth_example()) {
+  if (poses == 0) throw std::invalid_argument("make_mouth_poses: at least one pose");
+  if (a.rings < 4 || a.rings % 2 || a.around < 8) throw std::invalid_argument("make_mouth_poses: rings must be even and >= 4, around >= 8");
+  const double pi = 3.14159265358979323846;
+  auto longitude = [&](int j) { return 2. * pi * j / a.around - pi; };  // 0 at +x for j = around / 2
+  auto in_mouth = [&](int j) { return std::abs(longitude(j)) < a.mouth_half_width; };
+  // Rest positions with a side: +1 on the upper lip, -1 on the lower, 0 elsewhere.
+  std::vector<Eigen::Vector3d> rest;
+  std::vector<int> side;
+  auto add = [&](double lat, int j, int s) {
+    const double t = longitude(j);
+    rest.push_back(a.radius * Eigen::Vector3d(std::cos(lat) * std::cos(t), std::cos(lat) * std::sin(t), std::sin(lat)));
+    side.push_back(s);
+    return rest.size() - 1;
+  };
+  const int equator = a.rings / 2;
+  std::vector<std::vector<std::size_t>> upper(a.rings + 1, std::vector<std::size_t>(a.around)), lower = upper;
+  for (int k = 0; k <= a.rings; ++k) {
+    const double lat = -pi / 2. + pi * k / a.rings;
+    for (int j = 0; j < a.around; ++j) {
+      if ((k == 0 || k == a.rings) && j > 0) { upper[k][j] = lower[k][j] = upper[k][0]; continue; }
+      const int s = k > equator ? 1 : k < equator ? -1 : 0;
+      upper[k][j] = lower[k][j] = add(lat, j, s);
+      if (k == equator && in_mouth(j)) { upper[k][j] = rest.size() - 1; side.back() = 1; lower[k][j] = add(lat, j, -1); }
+    }
+  }
+  CGAL::Surface_mesh<Point> mesh;
+  for (const auto& p : rest) mesh.add_vertex(Point(p.x(), p.y(), p.z()));
+  using V = typename CGAL::Surface_mesh<Point>::Vertex_index;
+  auto tri = [&](std::size_t i, std::size_t j, std::size_t k) {
+    if (i != j && j != k && k != i) mesh.add_face(V(i), V(j), V(k));
+  };
+  for (int k = 0; k < a.rings; ++k) {
+    // A band below the equator uses the lower lip, one above it the upper.
+    const auto& lip = k < equator ? lower : upper;
+    for (int j = 0; j < a.around; ++j) {
+      const int j1 = (j + 1) % a.around;
+      tri(lip[k][j], lip[k][j1], lip[k + 1][j1]);
+      tri(lip[k][j], lip[k + 1][j1], lip[k + 1][j]);
+    }
+  }
+  Pose_set<Point> set(mesh, "mouth pose 0");
+  for (std::size_t i = 1; i < poses; ++i) {
+    const double s = double(i) / double(poses - 1);
+    std::vector<Point> p;
+    for (std::size_t v = 0; v < rest.size(); ++v) {
+      const Eigen::Vector3d& x = rest[v];
+      const double t = std::atan2(x.y(), x.x()), lat = std::asin(std::clamp(x.z() / a.radius, -1., 1.));
+      const double across = std::abs(t) / a.mouth_half_width, up = std::abs(lat) / a.lip_falloff;
+      const double bump = across < 1. ? std::pow(std::cos(pi / 2. * across), 2) : 0.;
+      const double fade = up < 1. ? std::pow(1. - up, 2) : 0.;
+      const Eigen::Vector3d y = x + Eigen::Vector3d(0., 0., side[v] * s * a.max_opening * bump * fade);
+      p.emplace_back(y.x(), y.y(), y.z());
+    }
+    set.add_pose(std::move(p), "mouth pose " + std::to_string(i));
   }
   return set;
 }

@@ -113,6 +113,7 @@ private:
     m_class = m_work.add_property_map<Edge, Lattice_edge>("e:lattice_class", Lattice_edge::longer).first;
     m_feature = m_work.add_property_map<Edge, char>("e:feature", 0).first;
     m_inserted = m_work.add_property_map<Vertex, char>("v:inserted", 0).first;
+    m_face_of = m_work.add_property_map<Vertex, std::uint32_t>("v:face", 0).first;
     for (Edge e : m_work.edges()) {
       const std::uint32_t a = std::uint32_t(m_work.source(m_work.halfedge(e))), b = std::uint32_t(m_work.target(m_work.halfedge(e)));
       const std::uint32_t le = m_lattice.edge_between(a, b);
@@ -163,14 +164,14 @@ private:
     const std::size_t nv = d.number_of_vertices();
     std::vector<std::vector<std::uint32_t>> members(nv);
     for (std::uint32_t v = 0; v < nv; ++v) members[find(v)].push_back(v);
-    std::vector<std::vector<std::array<std::uint32_t, 2>>> boundary_edges(nv);
+    std::vector<std::vector<std::array<std::uint32_t, 3>>> boundary_edges(nv);  // ends and face
     std::vector<char> on_boundary(nv, 0);
     for (std::size_t f = 0; f < d.number_of_faces(); ++f)
       for (int k = 0; k < 3; ++k)
         if (d.is_feature_edge(f, k)) {
           const std::uint32_t a = d.triangles[f][k], b = d.triangles[f][(k + 1) % 3];
-          boundary_edges[a].push_back({a, b});
-          boundary_edges[b].push_back({a, b});
+          boundary_edges[a].push_back({a, b, std::uint32_t(f)});
+          boundary_edges[b].push_back({a, b, std::uint32_t(f)});
           on_boundary[a] = on_boundary[b] = 1;
         }
     std::vector<double> angle_deficit(nv, 2. * 3.14159265358979323846);
@@ -184,10 +185,13 @@ private:
       const auto& be = boundary_edges[m];
       if (be.size() > 2) return true;  // three or more lines meet
       if (be.size() < 2) return false;
-      auto away = [&](const std::array<std::uint32_t, 2>& e) {
+      auto away = [&](const std::array<std::uint32_t, 3>& e) {
         return Eigen::Vector3d(d.reference_points[e[0] == m ? e[1] : e[0]] - d.reference_points[m]);
       };
       return is_line_corner(away(be[0]), away(be[1]));
+    };
+    auto any_face = [&](std::uint32_t m) {  // 0 for an isolated vertex: it has nothing to project on
+      return d.vertex_face_offsets[m] < d.vertex_face_offsets[m + 1] ? d.vertex_faces[d.vertex_face_offsets[m]] : 0u;
     };
     const Work_kernel::Construct_projected_point_3 project;
     for (Vertex v : m_work.vertices()) {
@@ -209,27 +213,35 @@ private:
       if (!boundary)
         for (std::uint32_t m : mem)
           if (angle_deficit[m] > deepest) { deepest = angle_deficit[m]; kept = m; }
-      if (kept >= 0) { m_work.point(v) = to_point(d.reference_points[std::size_t(kept)]); continue; }
+      // The face each cluster lands on: where later projections start, so
+      // that they stay on its sheet.
+      if (kept >= 0) {
+        m_work.point(v) = to_point(d.reference_points[std::size_t(kept)]);
+        m_face_of[v] = any_face(std::uint32_t(kept));
+        continue;
+      }
       double best = std::numeric_limits<double>::infinity();
       Work_kernel::Point_3 placed = m_work.point(v);
-      auto consider = [&](const Work_kernel::Point_3& p) {
+      std::uint32_t placed_on = any_face(mem.front());
+      auto consider = [&](const Work_kernel::Point_3& p, std::uint32_t f) {
         const double dist = CGAL::squared_distance(p, target);
-        if (dist < best) { best = dist; placed = p; }
+        if (dist < best) { best = dist; placed = p; placed_on = f; }
       };
       for (std::uint32_t m : mem) {
         if (boundary) {
           for (const auto& e : boundary_edges[m])
-            consider(project(Work_kernel::Segment_3(to_point(d.reference_points[e[0]]), to_point(d.reference_points[e[1]])), target));
+            consider(project(Work_kernel::Segment_3(to_point(d.reference_points[e[0]]), to_point(d.reference_points[e[1]])), target), e[2]);
         } else {
           for (std::size_t k = d.vertex_face_offsets[m]; k < d.vertex_face_offsets[m + 1]; ++k) {
             const auto& t = d.triangles[d.vertex_faces[k]];
             const Work_kernel::Triangle_3 tri(to_point(d.reference_points[t[0]]), to_point(d.reference_points[t[1]]),
                                               to_point(d.reference_points[t[2]]));
-            consider(tri.is_degenerate() ? to_point(d.reference_points[m]) : project(tri, target));
+            consider(tri.is_degenerate() ? to_point(d.reference_points[m]) : project(tri, target), d.vertex_faces[k]);
           }
         }
       }
       m_work.point(v) = placed;
+      m_face_of[v] = placed_on;
     }
   }
 
@@ -365,9 +377,11 @@ private:
   Vertex insert_midpoint(Halfedge h) {
     const Work_kernel::Point_3 mid = CGAL::midpoint(m_work.point(m_work.source(h)), m_work.point(m_work.target(h)));
     const char feature = m_feature[CGAL::edge(h, m_work)];
+    const std::uint32_t near = m_face_of[m_work.source(h)];
     const Halfedge hn = CGAL::Euler::split_edge(h, m_work);
     const Vertex m = m_work.target(hn);
     m_work.point(m) = mid;
+    m_face_of[m] = near;
     // Both halves of a split feature edge stay feature edges.
     for (Halfedge k : {hn, m_work.next(hn)}) {
       m_feature[CGAL::edge(k, m_work)] = feature;
@@ -401,6 +415,7 @@ private:
   Work_mesh::Property_map<Edge, char> m_feature;
   std::vector<std::uint32_t> m_parent;
   Work_mesh::Property_map<Vertex, char> m_inserted;  // midpoints of chords, to be brought onto the surface
+  Work_mesh::Property_map<Vertex, std::uint32_t> m_face_of;  // a face of the domain on the vertex's sheet
 };
 
 } // namespace internal

@@ -9,6 +9,7 @@
 #include <CGAL/Deformation_aware_quad_meshing/quad_extraction.h>
 #include <CGAL/Deformation_aware_quad_meshing/internal/quad_cleanup.h>
 #include <CGAL/Deformation_aware_quad_meshing/internal/reference_refinement.h>
+#include <CGAL/Deformation_aware_quad_meshing/internal/sheet_projection.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 
 #include <boost/property_map/property_map.hpp>
@@ -54,6 +55,33 @@ struct Quadrangulation {
   Quadrangulation_report report;
   Quadrangulation_fields fields;  ///< empty unless `store_fields(true)`
 };
+
+namespace internal {
+
+/// The embedding of the extracted quad mesh: each vertex located from the
+/// face it was last projected onto (`copied` pairs the work mesh's vertices
+/// with the output's).
+template <typename TriangleMesh, typename Copied, typename PolygonMesh>
+Quad_embedding<TriangleMesh> embed_on_sheets(const Work_mesh& work, const Copied& copied, const PolygonMesh& quad_mesh,
+                                             const Sheet_projector<TriangleMesh>& sheets, const TriangleMesh& reference_mesh) {
+  const auto surface_face = work.property_map<Work_mesh::Vertex_index, std::uint32_t>("v:face");
+  if (!surface_face.second) return embed_on_reference(quad_mesh, reference_mesh);
+  auto qim = CGAL::get_initialized_vertex_index_map(quad_mesh);
+  Quad_embedding<TriangleMesh> e;
+  e.locations.resize(CGAL::num_vertices(quad_mesh));
+  for (const auto& [w, v] : copied) {
+    const Eigen::Vector3d p = to_vector(work.point(w));
+    const Sheet_location l = sheets.closest(p, surface_face.first[w]);
+    e.locations[get(qim, v)] = {sheets.domain().faces[l.face], {l.barycentric[0], l.barycentric[1], l.barycentric[2]}};
+    if (l.distance > e.max_distance) {
+      e.max_distance = l.distance;
+      e.farthest_vertex = std::size_t(get(qim, v));
+    }
+  }
+  return e;
+}
+
+} // namespace internal
 
 /// \ingroup PkgDAQMRef
 /// The whole pipeline of the paper: the pose metrics of `poses` (a PoseRange
@@ -142,15 +170,17 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   report.cross_field = internal::solve_cross_field(problem, field_options, cross);
   note("cross field");
 
-  // One AABB tree on pose 0 serves the projection of new points and the embedding.
-  const Reference_locator<TriangleMesh, std::decay_t<decltype(vpm)>> locator(reference_mesh, vpm);
-  using Locator_point = typename decltype(locator)::Point_3;
-  const internal::Quad_cleanup::Projection project = [&](const Eigen::Vector3d& p, Eigen::Vector3d& on, Eigen::Vector3d& n) {
-    const auto loc = locator.locate(Locator_point(p.x(), p.y(), p.z()));
-    const auto c = CGAL::Polygon_mesh_processing::construct_point(loc, reference_mesh, CGAL::parameters::vertex_point_map(vpm));
-    const auto fn = CGAL::Polygon_mesh_processing::compute_face_normal(loc.first, reference_mesh, CGAL::parameters::vertex_point_map(vpm));
-    on = Eigen::Vector3d(CGAL::to_double(c.x()), CGAL::to_double(c.y()), CGAL::to_double(c.z()));
-    n = Eigen::Vector3d(CGAL::to_double(fn.x()), CGAL::to_double(fn.y()), CGAL::to_double(fn.z()));
+  // Every quad vertex knows the reference face it lies on, from the
+  // extraction on: new points and moved ones are projected from there onto
+  // the same sheet (never by global closeness, which would glue the lips of
+  // a mouth shut in pose 0), and the embedding is where they end.
+  const internal::Sheet_projector<TriangleMesh> sheets(domain);
+  const internal::Quad_cleanup::Projection project = [&](const Eigen::Vector3d& p, std::uint32_t& face, Eigen::Vector3d& on,
+                                                         Eigen::Vector3d& n) {
+    const internal::Sheet_location l = sheets.closest(p, face);
+    face = l.face;
+    on = l.point;
+    n = domain.frames[l.face].n;
   };
 
   // Position field and extraction, rescaling h until the face count fits.
@@ -178,14 +208,17 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     Extraction_report extraction;
     internal::Work_mesh m = internal::Quad_extractor<decltype(problem.domain)>(problem.domain, lattice, q_even)
                                 .run(!quad_dominant, extraction);
+    // The extraction's faces are of the refined mesh: name their parents.
     // Points inserted by the mending are midpoints of chords: bring them onto pose 0.
-    if (auto inserted = m.property_map<internal::Work_mesh::Vertex_index, char>("v:inserted"); inserted.second)
-      for (auto v : m.vertices()) {
-        if (!inserted.first[v]) continue;
-        const auto& p = m.point(v);
-        const Locator_point c = locator.closest_point(Locator_point(p.x(), p.y(), p.z()));
-        m.point(v) = internal::Work_kernel::Point_3(CGAL::to_double(c.x()), CGAL::to_double(c.y()), CGAL::to_double(c.z()));
-      }
+    const auto inserted = m.property_map<internal::Work_mesh::Vertex_index, char>("v:inserted");
+    const auto surface_face = m.property_map<internal::Work_mesh::Vertex_index, std::uint32_t>("v:face").first;
+    for (auto v : m.vertices()) {
+      surface_face[v] = fine.parent[surface_face[v]];
+      if (!inserted.second || !inserted.first[v]) continue;
+      Eigen::Vector3d on, n;
+      project(internal::to_vector(m.point(v)), surface_face[v], on, n);
+      m.point(v) = internal::to_point(on);
+    }
     Quad_cleanup_report cleaned;
     if (cleanup && !quad_dominant) m = internal::Quad_cleanup(m, project).run(0, cleaned);
     extraction_s += seconds(t0);
@@ -228,8 +261,9 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     report.cleanup.reverted = report.cleanup.reverted || relaxed.reverted;
   }
   report.faces = best.number_of_faces();
-  CGAL::copy_face_graph(best, quad_mesh);
-  result.embedding = embed_with_locator(quad_mesh, locator);
+  std::vector<std::pair<internal::Work_mesh::Vertex_index, typename boost::graph_traits<PolygonMesh>::vertex_descriptor>> copied;
+  CGAL::copy_face_graph(best, quad_mesh, CGAL::parameters::vertex_to_vertex_output_iterator(std::back_inserter(copied)));
+  result.embedding = internal::embed_on_sheets(best, copied, quad_mesh, sheets, reference_mesh);
   extraction_s += seconds(t0);
   report.seconds_fields = fields_s;
   report.seconds_extraction = extraction_s;

@@ -51,7 +51,11 @@ class Quad_cleanup {
 public:
   using Mesh = CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3>;
   /// Closest point on the reference surface and the surface normal there.
-  using Projection = std::function<void(const Eigen::Vector3d& p, Eigen::Vector3d& on_surface, Eigen::Vector3d& normal)>;
+  /// `face` is a face on the sheet of the vertex being moved (the point must
+  /// stay on it, see `Sheet_projector`) and becomes the face of the result;
+  /// the faces come from the input's "v:face" property (none: -1).
+  using Projection = std::function<void(const Eigen::Vector3d& p, std::uint32_t& face, Eigen::Vector3d& on_surface,
+                                        Eigen::Vector3d& normal)>;
 
   Quad_cleanup(const Mesh& quads, Projection project) : m_input(quads), m_project(std::move(project)) {}
 
@@ -116,6 +120,7 @@ private:
     std::uint32_t index;
     Quad quad;
     Eigen::Vector3d point;
+    std::uint32_t face = none;
   };
 
   // --- data ---------------------------------------------------------------
@@ -124,6 +129,7 @@ private:
   double m_mean_edge = 0.;
   std::vector<Eigen::Vector3d> m_point;
   std::vector<char> m_fixed, m_vertex_alive, m_inserted;
+  std::vector<std::uint32_t> m_surface_face;  // reference face each vertex lies on
   std::vector<Quad> m_face;
   std::vector<char> m_face_alive;
   std::vector<std::vector<std::uint32_t>> m_faces_of;  // kept up to date by every change
@@ -139,6 +145,8 @@ private:
     m_fixed.assign(nv, 0);
     m_vertex_alive.assign(nv, 1);
     m_inserted.assign(nv, 0);
+    m_surface_face.assign(nv, none);
+    const auto surface_face = m_input.property_map<Mesh::Vertex_index, std::uint32_t>("v:face");
     const auto feature = m_input.property_map<Mesh::Edge_index, char>("e:feature");
     const auto inserted = m_input.property_map<Mesh::Vertex_index, char>("v:inserted");
     for (auto v : m_input.vertices()) {
@@ -146,6 +154,7 @@ private:
       m_point[std::size_t(v)] = Eigen::Vector3d(p.x(), p.y(), p.z());
       if (m_input.is_border(v, false)) m_fixed[std::size_t(v)] = 1;
       if (inserted.second) m_inserted[std::size_t(v)] = inserted.first[v];
+      if (surface_face.second) m_surface_face[std::size_t(v)] = surface_face.first[v];
     }
     for (auto e : m_input.edges()) {
       const std::uint32_t a = std::uint32_t(m_input.vertex(e, 0)), b = std::uint32_t(m_input.vertex(e, 1));
@@ -204,12 +213,14 @@ private:
     }
     m_log.push_back({Undo::face_removed, f, m_face[f], {}});
   }
-  void move_point(std::uint32_t v, const Eigen::Vector3d& p) {
-    m_log.push_back({Undo::point_moved, v, {}, m_point[v]});
+  void move_point(std::uint32_t v, const Eigen::Vector3d& p, std::uint32_t face) {
+    m_log.push_back({Undo::point_moved, v, {}, m_point[v], m_surface_face[v]});
     m_point[v] = p;
+    m_surface_face[v] = face;
   }
-  std::uint32_t add_vertex(const Eigen::Vector3d& p) {
+  std::uint32_t add_vertex(const Eigen::Vector3d& p, std::uint32_t face) {
     m_point.push_back(p);
+    m_surface_face.push_back(face);
     m_fixed.push_back(0);
     m_vertex_alive.push_back(1);
     m_inserted.push_back(0);
@@ -236,9 +247,9 @@ private:
           m_face_alive[u.index] = 1;
           for (std::uint32_t v : u.quad) m_faces_of[v].push_back(u.index);
           break;
-        case Undo::point_moved: m_point[u.index] = u.point; break;
+        case Undo::point_moved: m_point[u.index] = u.point; m_surface_face[u.index] = u.face; break;
         case Undo::vertex_added:
-          m_point.pop_back(); m_fixed.pop_back(); m_vertex_alive.pop_back(); m_inserted.pop_back(); m_faces_of.pop_back();
+          m_point.pop_back(); m_surface_face.pop_back(); m_fixed.pop_back(); m_vertex_alive.pop_back(); m_inserted.pop_back(); m_faces_of.pop_back();
           break;
         case Undo::vertex_removed: m_vertex_alive[u.index] = 1; break;
       }
@@ -435,7 +446,8 @@ private:
     std::set_intersection(near_a.begin(), near_a.end(), near_c.begin(), near_c.end(), std::back_inserter(common));
     if (std::any_of(common.begin(), common.end(), [&](std::uint32_t w) { return w != b && w != d; })) return no_change;
     Eigen::Vector3d m, normal;
-    m_project(0.5 * (m_point[a] + m_point[c]), m, normal);
+    std::uint32_t on = m_surface_face[a];
+    m_project(0.5 * (m_point[a] + m_point[c]), on, m, normal);
     const Eigen::Vector3d old_a = m_point[a], old_c = m_point[c];
     std::vector<Quad> changed;
     std::vector<std::uint32_t> replaced = around;
@@ -455,7 +467,7 @@ private:
     for (std::uint32_t g : around) remove_face(g);
     remove_face(f);
     for (const Quad& r : changed) add_face(r);
-    move_point(a, m);
+    move_point(a, m, on);
     remove_vertex(c);
     m_inserted[a] = 0;
     return gain;
@@ -531,12 +543,13 @@ private:
     const Eigen::Vector3d normal = normal_of(order), old = m_point[v];
     const double replaced_worst = worst_corner_of(order, normal);
     Eigen::Vector3d pv, pw, nn;
-    m_project(0.5 * (old + centre(kept)), pv, nn);
-    m_project(0.5 * (old + centre(moved)), pw, nn);
+    std::uint32_t on_v = m_surface_face[v], on_w = m_surface_face[v];
+    m_project(0.5 * (old + centre(kept)), on_v, pv, nn);
+    m_project(0.5 * (old + centre(moved)), on_w, pw, nn);
     const std::uint32_t pi = p(best), pj = p(best + half);
     const std::size_t mark = m_log.size();
-    const std::uint32_t w = add_vertex(pw);
-    move_point(v, pv);
+    const std::uint32_t w = add_vertex(pw, on_w);
+    move_point(v, pv, on_v);
     std::vector<Quad> changed;
     const Quad split{v, pi, w, pj};
     bool ok = good_quad(split, normal, replaced_worst);
@@ -561,7 +574,8 @@ private:
   /// Jacobi steps toward the mean of the edge neighbours, half way, projected
   /// onto the surface; a step is taken back where it would fold a quad (or a
   /// folded one get worse) or move a vertex farther than half an edge from
-  /// where it started (touching sheets).
+  /// where it started. Projections start from the vertex's face, so that a
+  /// vertex never slides onto a sheet that touches its own.
   std::size_t relax(int iterations) {
     std::vector<char> moved(m_point.size(), 0);
     const std::vector<Eigen::Vector3d> start = m_point;
@@ -571,15 +585,18 @@ private:
     for (int it = 0; it < iterations; ++it) {
       std::vector<Eigen::Vector3d> next = m_point;
       std::vector<Eigen::Vector3d> normal(m_point.size(), Eigen::Vector3d::Zero());
+      std::vector<std::uint32_t> next_face = m_surface_face;
       for (std::uint32_t v = 0; v < m_point.size(); ++v) {
         if (nbr[v].empty()) continue;
         Eigen::Vector3d mean = Eigen::Vector3d::Zero();
         for (std::uint32_t w : nbr[v]) mean += m_point[w];
         mean /= double(nbr[v].size());
         Eigen::Vector3d p, n;
-        m_project(m_point[v] + 0.5 * (mean - m_point[v]), p, n);
-        if ((p - start[v]).norm() > 0.5 * m_mean_edge) continue;  // never onto another sheet
+        std::uint32_t on = m_surface_face[v];
+        m_project(m_point[v] + 0.5 * (mean - m_point[v]), on, p, n);
+        if ((p - start[v]).norm() > 0.5 * m_mean_edge) continue;
         next[v] = p;
+        next_face[v] = on;
         normal[v] = n;
       }
       for (std::uint32_t v = 0; v < m_point.size(); ++v) {
@@ -589,8 +606,12 @@ private:
         const double before = worst_corner_around(v, normal[v]);
         std::swap(m_point[v], next[v]);
         const double after = worst_corner_around(v, normal[v]);
-        if (after >= std::min(0.1, before) && (after >= 0.1 || after > before)) moved[v] = 1;
-        else std::swap(m_point[v], next[v]);
+        if (after >= std::min(0.1, before) && (after >= 0.1 || after > before)) {
+          moved[v] = 1;
+          m_surface_face[v] = next_face[v];
+        } else {
+          std::swap(m_point[v], next[v]);
+        }
       }
     }
     return std::size_t(std::count(moved.begin(), moved.end(), 1));
@@ -599,10 +620,12 @@ private:
   bool write_output(Mesh& out) {
     std::vector<Mesh::Vertex_index> id(m_point.size());
     auto inserted = out.add_property_map<Mesh::Vertex_index, char>("v:inserted", 0).first;
+    auto surface_face = out.add_property_map<Mesh::Vertex_index, std::uint32_t>("v:face", none).first;
     for (std::uint32_t v = 0; v < m_point.size(); ++v)
       if (m_vertex_alive[v] && !m_faces_of[v].empty()) {
         id[v] = out.add_vertex(Mesh::Point(m_point[v].x(), m_point[v].y(), m_point[v].z()));
         inserted[id[v]] = m_inserted[v];
+        surface_face[id[v]] = m_surface_face[v];
       }
     for (std::uint32_t f = 0; f < m_face.size(); ++f) {
       if (!m_face_alive[f]) continue;
