@@ -49,9 +49,10 @@ void row(const std::string& name, const DAQM::Pose_set<>& poses, double faces, c
   const DAQM::Mesh_element_counts c = DAQM::count_mesh_elements(quad);
   const bool valid = CGAL::is_valid_polygon_mesh(quad) && c.non_manifold_vertices == 0 &&
                      c.euler_characteristic == euler(ref) && c.quads == c.faces;
-  std::printf("| %s | %zu x %zu | %s | %.0f | %zu | %zu | %s | %.2f | %.2f | %.2f | %.2f | %.0f |", name.c_str(),
+  std::printf("| %s | %zu x %zu | %s | %.0f | %zu | %zu | %s | %.2f | %.2f | %zu | %.2f | %.2f | %.0f |", name.c_str(),
               ref.number_of_faces(), poses.number_of_poses(), combine, faces, c.faces, c.irregular_vertices, valid ? "yes" : "NO",
-              r.report.seconds_metric, r.report.seconds_fields, r.report.seconds_extraction, total, peak_mb());
+              r.report.seconds_metric, r.report.seconds_fields, r.report.sizing_attempts, r.report.seconds_extraction, total,
+              peak_mb());
   for (const auto& p : daqm_bench::peer_remeshers) {
     if (!daqm_bench::peer_available(p)) continue;
     Mesh peer;
@@ -84,9 +85,9 @@ int main(int argc, char** argv) {
       peer_columns += std::string(" ") + p.name + " |";
       peer_rule += "---|";
     }
-  std::printf("| set | faces x poses | combine | target | quads | irregular | valid | metric s | fields s | extraction s | total s | peak MB |%s\n",
+  std::printf("| set | faces x poses | combine | target | quads | irregular | valid | metric s | fields s | sizing attempts | extraction s | total s | peak MB |%s\n",
               peer_columns.c_str());
-  std::printf("|---|---|---|---:|---:|---:|---|---:|---:|---:|---:|---:|%s\n", peer_rule.c_str());
+  std::printf("|---|---|---|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|%s\n", peer_rule.c_str());
   // The generated case: the example arm, finer rings, two Loop subdivisions
   // (213k faces; three: 850k), one pose, at the same output count.
   for (int iterations = 2; iterations <= (large ? 3 : 2); ++iterations) {

@@ -8,6 +8,7 @@
 #include <Eigen/IterativeLinearSolvers>
 
 #include <algorithm>
+#include <numeric>
 #include <queue>
 
 namespace CGAL {
@@ -211,7 +212,8 @@ void count_lattice_defects(const Domain& d, const Integer_lattice& L, Integer_pa
   report.singularities_off_corners = after.singular_off_corners;
 }
 
-/// Removes flips (faces whose integer triangle has negative area) and long
+/// Joins islands of rounding to the cluster around them (see below), then
+/// removes flips (faces whose integer triangle has negative area) and long
 /// edges by moving single vertices to a neighbouring lattice point: a vertex
 /// move changes the offsets of all its edges together, so every face sum stays
 /// as it is (QuadriFlow removes flips by local offset changes too). A move is
@@ -243,6 +245,49 @@ void remove_flips(const Domain& d, Integer_lattice& L, Integer_parametrization_r
     for (std::uint32_t e : vertex_edges[v])
       L.offset[e] += L.edge_vertices[e][0] == v ? Eigen::Vector2i(-delta) : Eigen::Vector2i(quarter_rotation(L.rotation[e]) * delta);
   };
+  // A cluster (vertices at one lattice point) whose outside edges all lead to
+  // one other lattice point is an island of rounding inside that point's
+  // cluster: the extraction cannot collapse the ring around it (the link
+  // condition fails) and leaves irregular vertices there. Moved onto the
+  // point, it joins the cluster; face sums do not change. Measured on the cube,
+  // shape metric, combine max, 4000 quads: 44 refused collapses and 44
+  // irregular vertices before. Clusters are taken within one chart (no
+  // quarter turn inside). Moving clusters that touch two or three others onto
+  // the most connected one gave mixed results (cat 156 -> 145 -> 129,
+  // cheburashka 64 -> 74 -> 89 irregular vertices at 4000 quads) and is not done.
+  auto seen_from = [&](std::uint32_t v, std::uint32_t e) {
+    return L.edge_vertices[e][0] == v ? L.offset[e] : Eigen::Vector2i(-quarter_rotation(-L.rotation[e]) * L.offset[e]);
+  };
+  std::vector<std::uint32_t> cluster_of(nv);
+  std::iota(cluster_of.begin(), cluster_of.end(), 0u);
+  auto root = [&](std::uint32_t x) {
+    while (cluster_of[x] != x) x = cluster_of[x] = cluster_of[cluster_of[x]];
+    return x;
+  };
+  for (std::uint32_t e = 0; e < L.edge_vertices.size(); ++e)
+    if (L.offset[e].isZero() && L.rotation[e] == 0)
+      cluster_of[root(L.edge_vertices[e][0])] = root(L.edge_vertices[e][1]);
+  std::vector<std::vector<std::uint32_t>> members(nv);
+  for (std::uint32_t v = 0; v < nv; ++v) members[root(v)].push_back(v);
+  for (const std::vector<std::uint32_t>& c : members) {
+    bool keep = false, first = true, island = true;
+    Eigen::Vector2i t = Eigen::Vector2i::Zero();
+    for (std::uint32_t v : c) {
+      for (std::size_t k = d.vertex_face_offsets[v]; k < d.vertex_face_offsets[v + 1]; ++k)
+        keep = keep || L.cross_singular[d.vertex_faces[k]];
+      for (std::uint32_t e : vertex_edges[v]) {
+        keep = keep || L.feature[e];
+        const std::uint32_t w = L.edge_vertices[e][0] == v ? L.edge_vertices[e][1] : L.edge_vertices[e][0];
+        if (root(w) == root(v)) continue;
+        const Eigen::Vector2i o = seen_from(v, e);
+        if (first) { t = o; first = false; }
+        island = island && o == t;
+      }
+    }
+    if (keep || first || !island || t.isZero()) continue;
+    for (std::uint32_t v : c) shift(v, t);
+    ++report.islands_joined;
+  }
   const Eigen::Vector2i moves[8] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}, {1, 1}, {-1, 1}, {-1, -1}, {1, -1}};
   for (int pass = 0; pass < passes; ++pass) {
     std::vector<std::uint32_t> candidates;

@@ -21,6 +21,7 @@ struct Integer_parametrization_report {
   std::size_t unit_moves = 0;        ///< unit corrections moved along dual paths
   std::size_t edge_changes = 0;      ///< edge offsets changed by one unit
   std::size_t vertex_moves = 0;      ///< single-vertex lattice moves that removed flips or long edges
+  std::size_t islands_joined = 0;    ///< vertices moved onto the one lattice point all their neighbours share
   std::size_t unresolved_units = 0;  ///< residual units no path could cancel (left in place)
   /// Edges with an offset component beyond one cell, and faces whose integer
   /// triangle has negative area, before and after the correction.
