@@ -34,6 +34,23 @@ struct Plane_lattice {
     lattice = DAQM::internal::build_integer_lattice(problem->domain, problem->levels[0], cross, q, h, report);
   }
   std::size_t singular_faces() const { return DAQM::internal::position_singular_faces(problem->domain, lattice).size(); }
+  std::uint32_t vertex_at(double x, double y) const {
+    const auto& d = problem->domain;
+    for (std::uint32_t i = 0; i < d.number_of_vertices(); ++i)
+      if ((d.reference_points[i] - Eigen::Vector3d(x, y, 0.)).norm() < 1e-9) return i;
+    throw std::logic_error("no vertex there");
+  }
+  /// Rounds vertex v `delta` cells off (a gradient: every face sum stays); returns its edge count.
+  std::size_t round_off(std::uint32_t v, const Eigen::Vector2i& delta) {
+    std::size_t edges = 0;
+    for (std::size_t e = 0; e < lattice.edge_vertices.size(); ++e) {
+      const auto& ev = lattice.edge_vertices[e];
+      if (ev[0] == v) lattice.offset[e] -= delta;
+      if (ev[1] == v) lattice.offset[e] += delta;
+      edges += ev[0] == v || ev[1] == v;
+    }
+    return edges;
+  }
 };
 
 const auto static_options = [](double faces) {
@@ -115,14 +132,7 @@ TEST(IntegerParametrization, VertexMovesKeepEveryFaceSumAndRemoveAFlip) {
   // Move one interior vertex two cells along x: the sums stay zero (a move is
   // a gradient), but its triangles fold over; remove_flips moves it back.
   const auto& d = p.problem->domain;
-  std::uint32_t v = 0;
-  for (std::uint32_t i = 0; i < d.number_of_vertices(); ++i)
-    if ((d.reference_points[i] - Eigen::Vector3d(0.5, 0.5, 0.)).norm() < 1e-9) v = i;
-  for (std::size_t e = 0; e < p.lattice.edge_vertices.size(); ++e) {
-    const auto& ev = p.lattice.edge_vertices[e];
-    if (ev[0] == v) p.lattice.offset[e] -= Eigen::Vector2i(2, 0);
-    if (ev[1] == v) p.lattice.offset[e] += Eigen::Vector2i(2, 0);
-  }
+  p.round_off(p.vertex_at(0.5, 0.5), Eigen::Vector2i(2, 0));
   EXPECT_EQ(p.singular_faces(), 0u);
   DAQM::Integer_parametrization_report r;
   DAQM::internal::count_lattice_defects(d, p.lattice, r);
@@ -141,17 +151,11 @@ TEST(IntegerParametrization, AnIslandOfRoundingJoinsTheClusterAroundIt) {
   // collapse the ring around it. remove_flips moves it back.
   Plane_lattice p(20, 0.2);
   const auto& d = p.problem->domain;
-  std::uint32_t v = 0;
-  for (std::uint32_t i = 0; i < d.number_of_vertices(); ++i)
-    if ((d.reference_points[i] - Eigen::Vector3d(0.4, 0.4, 0.)).norm() < 1e-9) v = i;
-  std::size_t edges_of_v = 0;
-  for (std::size_t e = 0; e < p.lattice.edge_vertices.size(); ++e) {
-    const auto& ev = p.lattice.edge_vertices[e];
-    if (ev[0] != v && ev[1] != v) continue;
-    ASSERT_EQ(p.lattice.offset[e], Eigen::Vector2i::Zero());
-    p.lattice.offset[e] += ev[0] == v ? Eigen::Vector2i(-1, 0) : Eigen::Vector2i(1, 0);
-    ++edges_of_v;
-  }
+  const std::uint32_t v = p.vertex_at(0.4, 0.4);
+  for (std::size_t e = 0; e < p.lattice.edge_vertices.size(); ++e)
+    if (p.lattice.edge_vertices[e][0] == v || p.lattice.edge_vertices[e][1] == v)
+      ASSERT_EQ(p.lattice.offset[e], Eigen::Vector2i::Zero());
+  const std::size_t edges_of_v = p.round_off(v, Eigen::Vector2i(1, 0));
   ASSERT_GT(edges_of_v, 0u);
   EXPECT_EQ(p.singular_faces(), 0u);
   DAQM::Integer_parametrization_report r;
