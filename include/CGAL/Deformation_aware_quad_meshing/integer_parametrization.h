@@ -255,9 +255,6 @@ void remove_flips(const Domain& d, Integer_lattice& L, Integer_parametrization_r
   // quarter turn inside). Moving clusters that touch two or three others onto
   // the most connected one gave mixed results (cat 156 -> 145 -> 129,
   // cheburashka 64 -> 74 -> 89 irregular vertices at 4000 quads) and is not done.
-  auto seen_from = [&](std::uint32_t v, std::uint32_t e) {
-    return L.edge_vertices[e][0] == v ? L.offset[e] : Eigen::Vector2i(-quarter_rotation(-L.rotation[e]) * L.offset[e]);
-  };
   std::vector<std::uint32_t> cluster_of(nv);
   std::iota(cluster_of.begin(), cluster_of.end(), 0u);
   auto root = [&](std::uint32_t x) {
@@ -279,7 +276,7 @@ void remove_flips(const Domain& d, Integer_lattice& L, Integer_parametrization_r
         keep = keep || L.feature[e];
         const std::uint32_t w = L.edge_vertices[e][0] == v ? L.edge_vertices[e][1] : L.edge_vertices[e][0];
         if (root(w) == root(v)) continue;
-        const Eigen::Vector2i o = seen_from(v, e);
+        const Eigen::Vector2i o = L.seen_from(e, v) * L.offset[e];
         if (first) { t = o; first = false; }
         island = island && o == t;
       }

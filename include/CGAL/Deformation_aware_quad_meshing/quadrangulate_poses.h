@@ -10,7 +10,6 @@
 #include <CGAL/Deformation_aware_quad_meshing/internal/quad_cleanup.h>
 #include <CGAL/Deformation_aware_quad_meshing/internal/reference_refinement.h>
 #include <CGAL/Deformation_aware_quad_meshing/internal/sheet_projection.h>
-#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 
 #include <boost/property_map/property_map.hpp>
 
@@ -60,18 +59,17 @@ namespace internal {
 
 /// The embedding of the extracted quad mesh: each vertex located from the
 /// face it was last projected onto (`copied` pairs the work mesh's vertices
-/// with the output's).
+/// with the output's; a vertex without a face is located on every face).
 template <typename TriangleMesh, typename Copied, typename PolygonMesh>
 Quad_embedding<TriangleMesh> embed_on_sheets(const Work_mesh& work, const Copied& copied, const PolygonMesh& quad_mesh,
-                                             const Sheet_projector<TriangleMesh>& sheets, const TriangleMesh& reference_mesh) {
+                                             const Sheet_projector<TriangleMesh>& sheets) {
   const auto surface_face = work.property_map<Work_mesh::Vertex_index, std::uint32_t>("v:face");
-  if (!surface_face.second) return embed_on_reference(quad_mesh, reference_mesh);
   auto qim = CGAL::get_initialized_vertex_index_map(quad_mesh);
   Quad_embedding<TriangleMesh> e;
   e.locations.resize(CGAL::num_vertices(quad_mesh));
   for (const auto& [w, v] : copied) {
     const Eigen::Vector3d p = to_vector(work.point(w));
-    const Sheet_location l = sheets.closest(p, surface_face.first[w]);
+    const Sheet_location l = sheets.closest(p, surface_face.second ? surface_face.first[w] : std::uint32_t(-1));
     e.locations[get(qim, v)] = {sheets.domain().faces[l.face], {l.barycentric[0], l.barycentric[1], l.barycentric[2]}};
     if (l.distance > e.max_distance) {
       e.max_distance = l.distance;
@@ -263,7 +261,7 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   report.faces = best.number_of_faces();
   std::vector<std::pair<internal::Work_mesh::Vertex_index, typename boost::graph_traits<PolygonMesh>::vertex_descriptor>> copied;
   CGAL::copy_face_graph(best, quad_mesh, CGAL::parameters::vertex_to_vertex_output_iterator(std::back_inserter(copied)));
-  result.embedding = internal::embed_on_sheets(best, copied, quad_mesh, sheets, reference_mesh);
+  result.embedding = internal::embed_on_sheets(best, copied, quad_mesh, sheets);
   extraction_s += seconds(t0);
   report.seconds_fields = fields_s;
   report.seconds_extraction = extraction_s;

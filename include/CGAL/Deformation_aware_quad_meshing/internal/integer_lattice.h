@@ -21,7 +21,7 @@ struct Integer_parametrization_report {
   std::size_t unit_moves = 0;        ///< unit corrections moved along dual paths
   std::size_t edge_changes = 0;      ///< edge offsets changed by one unit
   std::size_t vertex_moves = 0;      ///< single-vertex lattice moves that removed flips or long edges
-  std::size_t islands_joined = 0;    ///< vertices moved onto the one lattice point all their neighbours share
+  std::size_t islands_joined = 0;    ///< clusters moved onto the one lattice point all their outside neighbours share
   std::size_t unresolved_units = 0;  ///< residual units no path could cancel (left in place)
   /// Edges with an offset component beyond one cell, and faces whose integer
   /// triangle has negative area, before and after the correction.
@@ -62,14 +62,18 @@ struct Integer_lattice {
   std::vector<std::array<std::uint32_t, 3>> face_edges;  // edge of slot k: t[k] -> t[k+1]
   std::vector<char> cross_singular;
 
+  /// Map of edge e's offset to the offset from its end x to the other end, in
+  /// x's coordinates: t_e itself from the first end, turned back and negated
+  /// from the second.
+  Eigen::Matrix2i seen_from(std::uint32_t e, std::uint32_t x) const {
+    return edge_vertices[e][0] == x ? Eigen::Matrix2i::Identity() : Eigen::Matrix2i(-quarter_rotation(-rotation[e]));
+  }
   /// Map of slot k of face f: its contribution to the face sum (in the
   /// coordinates of the face's first vertex) is A t_e.
   Eigen::Matrix2i slot_map(const std::vector<std::array<std::uint32_t, 3>>& triangles, std::size_t f, int k) const {
     const auto& t = triangles[f];
-    const std::uint32_t e = face_edges[f][k], x = t[k];
-    const Eigen::Matrix2i s = edge_vertices[e][0] == x ? Eigen::Matrix2i::Identity()
-                                                       : Eigen::Matrix2i(-quarter_rotation(-rotation[e]));
-    return quarter_rotation(k == 0 ? 0 : to_first(t[0], x)) * s;
+    const std::uint32_t x = t[k];
+    return quarter_rotation(k == 0 ? 0 : to_first(t[0], x)) * seen_from(face_edges[f][k], x);
   }
   /// Rotation from x's coordinates to v0's, along the face edge between them.
   int to_first(std::uint32_t v0, std::uint32_t x) const {
