@@ -25,7 +25,59 @@ const auto static_options = [](double faces) {
                                                  DAQM::parameters::orientation_guidance(DAQM::No_guidance())));
 };
 
+/// The static pipeline's mesh of one triangle mesh (combine reference, no
+/// guidance) and its topology.
+Topology remesh_static(const Mesh& tri, double faces, Mesh& quad) {
+  const Poses poses(tri);
+  DAQM::quadrangulate_poses(poses.reference_mesh(), poses, quad, static_options(faces));
+  return topology(quad);
+}
+
 } // namespace
+
+TEST(QuadMesh, TheSharedBoxKeepsItsSharpEdgesAndCorners) {
+  // No crease option: the position field compares lattices across a sharp
+  // edge where the tangent planes meet, and the clean-up puts the vertices
+  // next to it on it. Before, a strip of quads cut every edge (Hausdorff
+  // 1.08 % of the diagonal against QuadriFlow's 0.79 %; now 0.71 %).
+  const std::string dir = shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
+  if (shared_sets_present(dir, {"cube"}).empty()) GTEST_SKIP() << "no cube set";
+  const Poses poses = DAQM::read_pose_set({dir + "/cube/0000.obj"});
+  Mesh quad;
+  DAQM::quadrangulate_poses(poses.reference_mesh(), poses, quad,
+                            DAQM::parameters::number_of_output_faces(4000., DAQM::parameters::extremal_combiner(DAQM::Reference_combiner())));
+  const Topology t = topology(quad);
+  ASSERT_TRUE(t.valid);
+  EXPECT_EQ(t.quads, t.faces);
+  double edge = 0.;
+  for (auto e : quad.edges()) edge += std::sqrt(CGAL::squared_distance(quad.point(quad.vertex(e, 0)), quad.point(quad.vertex(e, 1))));
+  edge /= double(quad.number_of_edges());
+  // The set is the box [-2, 2] x [0, 1] x [0, 1].
+  std::vector<Eigen::Vector3d> corner;
+  for (double x : {-2., 2.})
+    for (double y : {0., 1.})
+      for (double z : {0., 1.}) corner.emplace_back(x, y, z);
+  for (const Eigen::Vector3d& c : corner) {
+    double nearest = 1e300;
+    for (Vertex v : quad.vertices()) nearest = std::min(nearest, (eig(quad.point(v)) - c).norm());
+    EXPECT_LT(nearest, 1e-9) << "corner " << c.transpose();
+  }
+  for (std::size_t a = 0; a < corner.size(); ++a)
+    for (std::size_t b = a + 1; b < corner.size(); ++b) {
+      const Eigen::Vector3d d = corner[b] - corner[a];
+      if ((d.array() != 0.).count() != 1) continue;  // not a box edge
+      std::size_t on = 0;
+      for (Vertex v : quad.vertices()) {
+        const Eigen::Vector3d x = eig(quad.point(v)) - corner[a];
+        const double s = x.dot(d) / d.squaredNorm();
+        on += s > 0. && s < 1. && (x - s * d).norm() < 1e-9;
+      }
+      // A vertex per edge length along it; a few may stay off where the quads
+      // meet the edge at a shear (the 1 x 1 ends are not a whole number of cells).
+      EXPECT_GT(double(on), 0.7 * d.norm() / edge - 1.) << "edge " << corner[a].transpose() << " - " << corner[b].transpose();
+    }
+}
 
 TEST(QuadMesh, ClosedGenusZeroAndOneStayClosedWithTheirEulerCharacteristic) {
   for (int genus = 0; genus < 2; ++genus) {
@@ -201,10 +253,8 @@ TEST(QuadMesh, SeveralComponentsEachKeepTheirTopology) {
     for (Vertex v : CGAL::vertices_around_face(other.halfedge(f), other)) c.push_back(map[std::size_t(v)]);
     two.add_face(c);
   }
-  const Poses poses(two);
   Mesh quad;
-  DAQM::quadrangulate_poses(poses.reference_mesh(), poses, quad, static_options(1200));
-  const Topology t = topology(quad);
+  const Topology t = remesh_static(two, 1200, quad);
   EXPECT_TRUE(t.valid);
   EXPECT_EQ(t.quads, t.faces);
   EXPECT_EQ(t.euler_characteristic, 2 + 0);  // sphere 2, torus 0

@@ -92,7 +92,9 @@ void run_remesh(const Remesh_options& o) {
     const auto& c = r.cleanup;
     j["cleanup"] = {{"doublets", c.doublets}, {"diagonal_collapses", c.diagonal_collapses},
                     {"edge_rotations", c.edge_rotations}, {"vertex_splits", c.vertex_splits}, {"passes", c.passes},
-                    {"relaxed_vertices", c.relaxed_vertices}, {"valence_energy_before", c.valence_energy_before},
+                    {"relaxed_vertices", c.relaxed_vertices}, {"settled_vertices", c.settled_vertices},
+                    {"captured_points", c.captured_points},
+                    {"valence_energy_before", c.valence_energy_before},
                     {"valence_energy_after", c.valence_energy_after}, {"reverted", c.reverted}};
     j["timings_s"] = {{"load", load_s}, {"metric", r.seconds_metric}, {"fields", r.seconds_fields},
                       {"extraction", r.seconds_extraction}, {"total", total_s}};

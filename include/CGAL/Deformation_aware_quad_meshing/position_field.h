@@ -20,25 +20,66 @@ struct Position_field_report {
 
 namespace internal {
 
+/// The point x nearest to p and q in the least-squares sense (|x-p|^2 + |x-q|^2)
+/// on both tangent planes (n.x = n.p, m.x = m.q): x = (p+q)/2 + a n + b m with
+/// the 2x2 system of the two plane equations for (a, b). The small term added to
+/// its determinant makes parallel planes give the midpoint, and so do normals
+/// less than 30 degrees apart (no sharp edge between them). Planes that meet farther than |p - q| from the midpoint (nearly opposite
+/// normals, across a thin part such as a finger) do not meet at an edge
+/// between p and q: the midpoint then too.
+inline Eigen::Vector3d tangent_planes_meeting_point(const Eigen::Vector3d& p, const Eigen::Vector3d& n,
+                                                    const Eigen::Vector3d& q, const Eigen::Vector3d& m) {
+  const Eigen::Vector3d c = 0.5 * (p + q);
+  const double dn = n.dot(p - c), dm = m.dot(q - c), k = n.dot(m);
+  if (k > 0.8660254037844386) return c;
+  const double det = 1. - k * k + 1e-4;
+  const Eigen::Vector3d x = c + ((dn - k * dm) / det) * n + ((dm - k * dn) / det) * m;
+  return (x - c).squaredNorm() <= (p - q).squaredNorm() ? x : c;
+}
+
 class Position_solver {
 public:
+  /// `near_sharp`: per vertex, whether it is over a sharp edge of the
+  /// reference (see `near_sharp_edges()`; none if null).
   Position_solver(const Hierarchy_level& l, const std::vector<Eigen::Vector3d>& cross, double h,
-                  const std::vector<Boundary_tangents>* boundary_tangent)
-      : m_l(l), m_boundary(boundary_tangent), m_frames(lattice_frames(l, cross, h)) {}
+                  const std::vector<Boundary_tangents>* boundary_tangent, const std::vector<char>* near_sharp = nullptr)
+      : m_l(l), m_boundary(boundary_tangent), m_near_sharp(near_sharp), m_frames(lattice_frames(l, cross, h)) {}
   /// One world lattice point per vertex.
   std::vector<Eigen::Vector3d> state;
 
   /// Neighbour j's lattice point seen from i. The lattices are compared near
-  /// the edge midpoint m (i's lattice point nearest to m, then j's nearest to
-  /// that one, each in its own tangent plane), so that rounding never works
-  /// across a long projection (on coarse levels of a curved surface neighbours
-  /// are cells apart) and a tie at m cannot pick points a cell apart.
+  /// m (i's lattice point nearest to m, then j's nearest to that one, each in
+  /// its own tangent plane), so that rounding never works across a long
+  /// projection (on coarse levels of a curved surface neighbours are cells
+  /// apart) and a tie at m cannot pick points a cell apart. m is the edge
+  /// midpoint, or where i or j is over a sharp edge of the reference the
+  /// point where the tangent planes meet (both would leave the edge of the
+  /// sharp region out, and its lattice a free phase there): on the edge, so that the two sides agree on a
+  /// lattice line there and the quad mesh keeps the edge (Instant Meshes'
+  /// extrinsic comparison, here kept off smooth parts, where on coarse levels
+  /// it would compare a torus's tube along its circumscribed polygon).
   Eigen::Vector3d compatible(std::size_t i, std::size_t j) const {
-    const Eigen::Vector3d m = 0.5 * (m_l.position[i] + m_l.position[j]);
+    const Eigen::Vector3d m = meet_at_sharp_edge(i, j)
+                                  ? tangent_planes_meeting_point(m_l.position[i], m_l.normal[i], m_l.position[j], m_l.normal[j])
+                                  : Eigen::Vector3d(0.5 * (m_l.position[i] + m_l.position[j]));
     const Eigen::Vector3d qi_m = state[i] + m_frames[i].translation(state[i], m_frames[i].project(m));
     const Eigen::Vector3d qj_m = state[j] + m_frames[j].translation(state[j], m_frames[j].project(qi_m));
     const Eigen::Vector3d r = qj_m - qi_m;
     return state[i] + r - m_frames[i].normal.dot(r) * m_frames[i].normal;
+  }
+  /// Whether i or j is over a sharp edge of the reference and the line where
+  /// their tangent planes meet runs along one of i's lattice directions
+  /// (within 15 degrees). A lattice line can lie on such an edge; one that
+  /// crosses it obliquely (a crease of a character the cross field does not
+  /// follow) would only be sheared.
+  bool meet_at_sharp_edge(std::size_t i, std::size_t j) const {
+    if (!m_near_sharp || !((*m_near_sharp)[i] || (*m_near_sharp)[j])) return false;
+    const Eigen::Vector3d line = m_l.normal[i].cross(m_l.normal[j]);
+    const double length = line.norm();
+    if (!(length > 0.5)) return false;  // normals under 30 degrees apart: no sharp edge between them
+    const Eigen::Matrix<double, 3, 2>& b = m_frames[i].basis;
+    const double along = std::max(std::abs(line.dot(b.col(0))) / b.col(0).norm(), std::abs(line.dot(b.col(1))) / b.col(1).norm());
+    return along >= 0.9659258262890683 * length;
   }
   void update(std::size_t i) {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -111,8 +152,35 @@ public:
 private:
   const Hierarchy_level& m_l;
   const std::vector<Boundary_tangents>* m_boundary;
+  const std::vector<char>* m_near_sharp;
   std::vector<Lattice_frame> m_frames;
 };
+
+/// Per level, the vertices over a sharp edge of the reference: on the finest
+/// level those of the two faces of an edge whose normals are more than
+/// 30 degrees apart, on a coarse level those merging one.
+template <typename Domain>
+std::vector<std::vector<char>> near_sharp_edges(const Domain& d, const std::vector<Hierarchy_level>& levels) {
+  std::vector<std::vector<char>> sharp(levels.size());
+  if (levels.empty()) return sharp;
+  sharp[0].assign(levels[0].size(), 0);
+  for (std::size_t f = 0; f < d.number_of_faces(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const std::int64_t g = d.face_neighbours[f][k];
+      if (g < std::int64_t(f) || d.degenerate[f] || d.degenerate[std::size_t(g)] ||
+          d.unit_normals[f].dot(d.unit_normals[std::size_t(g)]) >= 0.8660254037844386)
+        continue;
+      for (std::uint32_t v : d.triangles[f]) sharp[0][v] = 1;
+      for (std::uint32_t v : d.triangles[std::size_t(g)]) sharp[0][v] = 1;
+    }
+  for (std::size_t k = 1; k < levels.size(); ++k) {
+    sharp[k].assign(levels[k].size(), 0);
+    for (std::size_t c = 0; c < levels[k].size(); ++c)
+      for (std::int64_t f : levels[k].fine[c])
+        if (f >= 0 && sharp[k - 1][std::size_t(f)]) sharp[k][c] = 1;
+  }
+  return sharp;
+}
 
 /// The position field on the finest level for the fine cross field and lattice
 /// scale h (coarse levels take a fine child's cross, projected and g-normalised).
@@ -136,10 +204,13 @@ Position_field_report solve_position_field(const Field_problem<TriangleMesh>& p,
       cross[k][c] = from_whitened(rv, std::arg(whitened(rv, R * cross[k - 1][f])));
     }
   }
+  const std::vector<std::vector<char>> near_sharp = near_sharp_edges(p.domain, levels);
   with_threads(threads, [&] {
     coarse_to_fine(
         levels, iterations, threads,
-        [&](std::size_t k) { return Position_solver(levels[k], cross[k], h, align_boundary ? &p.tangents[k] : nullptr); },
+        [&](std::size_t k) {
+          return Position_solver(levels[k], cross[k], h, align_boundary ? &p.tangents[k] : nullptr, &near_sharp[k]);
+        },
         [&](std::size_t k, Position_solver& solver) { if (k == 0) position = solver.state; },
         [](std::size_t, Position_solver&) {});
   });

@@ -172,10 +172,23 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   // extraction on: new points and moved ones are projected from there onto
   // the same sheet (never by global closeness, which would glue the lips of
   // a mouth shut in pose 0), and the embedding is where they end.
+  // Projected points near a sharp edge or corner of the reference go onto it
+  // (Sheet_projector::onto_feature, within 0.6 of the mean quad edge, moving
+  // at most 0.3 of it): the lattice meets sharp edges (the position field
+  // compares across them where the tangent planes meet), this puts the
+  // vertices exactly there and keeps the relaxation from rounding them off.
+  // Measured on the cube at 4000 quads (pose 0 Hausdorff / diagonal), radius
+  // 0 -> 0.25 -> 0.6 of the edge: 1.08 -> 0.81 -> 0.52 % (QuadriFlow 0.79 %).
   const internal::Sheet_projector<TriangleMesh> sheets(domain);
+  double feature_radius = 0.;
+  auto feature_radius_of = [](const internal::Work_mesh& m) {
+    double length = 0.;
+    for (auto e : m.edges()) length += std::sqrt(CGAL::squared_distance(m.point(m.source(m.halfedge(e))), m.point(m.target(m.halfedge(e)))));
+    return m.number_of_edges() == 0 ? 0. : 0.6 * length / double(m.number_of_edges());
+  };
   const internal::Quad_cleanup::Projection project = [&](const Eigen::Vector3d& p, std::uint32_t& face, Eigen::Vector3d& on,
                                                          Eigen::Vector3d& n) {
-    const internal::Sheet_location l = sheets.closest(p, face);
+    const internal::Sheet_location l = sheets.onto_feature(sheets.closest(p, face), feature_radius);
     face = l.face;
     on = l.point;
     n = domain.frames[l.face].n;
@@ -183,7 +196,7 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
 
   // Position field and extraction, rescaling h until the face count fits.
   internal::Work_mesh best;
-  double best_error = std::numeric_limits<double>::infinity();
+  double best_error = std::numeric_limits<double>::infinity(), best_feature_radius = 0.;
   double fields_s = seconds(t0), extraction_s = 0.;
   // Face count against h is a noisy power law (about h^-2): power-law steps
   // until the target is bracketed, then bisection in log h.
@@ -210,6 +223,7 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     // Points inserted by the mending are midpoints of chords: bring them onto pose 0.
     const auto inserted = m.property_map<internal::Work_mesh::Vertex_index, char>("v:inserted");
     const auto surface_face = m.property_map<internal::Work_mesh::Vertex_index, std::uint32_t>("v:face").first;
+    feature_radius = feature_radius_of(m);
     for (auto v : m.vertices()) {
       surface_face[v] = fine.parent[surface_face[v]];
       if (!inserted.second || !inserted.first[v]) continue;
@@ -226,6 +240,7 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     if (error < best_error) {
       best_error = error;
       best = std::move(m);
+      best_feature_radius = feature_radius;
       report.position_field = std::move(position);
       report.integer_parametrization = integer;
       report.extraction = extraction;
@@ -252,9 +267,19 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   t0 = Clock::now();
   if (cleanup && !quad_dominant) {
     // The relaxation once, on the mesh kept (the clean-up's changes of
-    // connectivity ran in every attempt: they change the face count).
+    // connectivity ran in every attempt: they change the face count), then
+    // vertices onto the reference vertices the quads miss by over half an
+    // edge (protrusions of a cell or two: Quad_cleanup::capture).
     Quad_cleanup_report relaxed;
-    best = internal::Quad_cleanup(best, project).run(relaxation, relaxed, false);
+    feature_radius = best_feature_radius;
+    std::vector<internal::Quad_cleanup::Surface_point> reference_vertices;
+    for (std::size_t v = 0; v < domain.number_of_vertices(); ++v)
+      if (domain.vertex_face_offsets[v] < domain.vertex_face_offsets[v + 1])
+        reference_vertices.push_back({domain.reference_points[v], domain.vertex_faces[domain.vertex_face_offsets[v]]});
+    best = internal::Quad_cleanup(best, project)
+               .capturing(std::move(reference_vertices), 0.5, field_options.threads)
+               .run(relaxation, relaxed, false);
+    report.cleanup.captured_points = relaxed.captured_points;
     report.cleanup.relaxed_vertices = relaxed.relaxed_vertices;
     report.cleanup.reverted = report.cleanup.reverted || relaxed.reverted;
   }

@@ -2,6 +2,11 @@
 #ifndef CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTERNAL_QUAD_CLEANUP_H
 #define CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTERNAL_QUAD_CLEANUP_H
 
+#include <CGAL/Deformation_aware_quad_meshing/internal/parallel.h>
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -28,6 +33,8 @@ struct Quad_cleanup_report {
   std::size_t vertex_splits = 0;       ///< vertices of valence 5 or more split by a new quad
   std::size_t passes = 0;
   std::size_t relaxed_vertices = 0;    ///< vertices moved by the tangential relaxation
+  std::size_t captured_points = 0;     ///< vertices moved onto surface points the quads missed (protrusions)
+  std::size_t settled_vertices = 0;    ///< vertices moved by projecting them again (onto sharp edges and corners)
   long valence_energy_before = 0, valence_energy_after = 0;  ///< sum of (valence - 4)^2, interior vertices
   bool reverted = false;               ///< the result failed the topology check: the input was kept
 };
@@ -59,10 +66,25 @@ public:
 
   Quad_cleanup(const Mesh& quads, Projection project) : m_input(quads), m_project(std::move(project)) {}
 
+  /// A point of the reference surface and a face it lies on.
+  struct Surface_point {
+    Eigen::Vector3d point;
+    std::uint32_t face;
+  };
+  /// `run()` ends by moving vertices onto those of `points` the quads miss by
+  /// more than `min_distance` mean edges (see `capture()`).
+  Quad_cleanup& capturing(std::vector<Surface_point> points, double min_distance, int threads) {
+    m_capture = std::move(points);
+    m_capture_distance = min_distance;
+    m_threads = threads;
+    return *this;
+  }
+
   /// The changes of connectivity (unless `change_connectivity` is false),
   /// then `relaxation_iterations` relaxation steps.
   Mesh run(int relaxation_iterations, Quad_cleanup_report& report, bool change_connectivity = true) {
     if (!read_input()) return m_input;
+    report.settled_vertices = settle();
     report.valence_energy_before = valence_energy();
     // Greedy descent first, then pairs of changes: a first change that does
     // not lower the energy (a valence-3/5 pair moved by a rotation), or raises
@@ -92,6 +114,11 @@ public:
     }
     report.valence_energy_after = valence_energy();
     report.relaxed_vertices = relax(relaxation_iterations);
+    for (int pass = 0; pass < 3; ++pass) {  // a moved vertex's neighbours may move in the next pass
+      const std::size_t moved = capture();
+      report.captured_points += moved;
+      if (moved == 0) break;
+    }
     Mesh out;
     if (!write_output(out)) {
       report = Quad_cleanup_report{};
@@ -135,6 +162,9 @@ private:
   std::vector<std::vector<std::uint32_t>> m_faces_of;  // kept up to date by every change
   std::set<std::pair<std::uint32_t, std::uint32_t>> m_feature_edges;
   std::vector<Undo> m_log;
+  std::vector<Surface_point> m_capture;
+  double m_capture_distance = 0.;
+  int m_threads = 1;
 
   bool read_input() {
     for (auto f : m_input.faces())
@@ -615,6 +645,95 @@ private:
       }
     }
     return std::size_t(std::count(moved.begin(), moved.end(), 1));
+  }
+
+  /// Every free vertex projected again, which brings those next to a sharp
+  /// edge or corner onto it (see `Projection`), kept where no quad around it
+  /// gets a corner below 0.5 (or worse than it had): where the quads cross a
+  /// sharp edge obliquely (a box under a shearing metric) a vertex put on it
+  /// would fold them.
+  std::size_t settle() {
+    std::size_t moved = 0;
+    for (std::uint32_t v = 0; v < m_point.size(); ++v) {
+      if (!m_vertex_alive[v] || m_fixed[v] || m_faces_of[v].empty()) continue;
+      Eigen::Vector3d p, n;
+      std::uint32_t face = m_surface_face[v];
+      m_project(m_point[v], face, p, n);
+      if (p == m_point[v]) continue;
+      const Eigen::Vector3d normal = normal_of(m_faces_of[v]);
+      const double before = worst_corner_around(v, normal);
+      std::swap(p, m_point[v]);
+      if (worst_corner_around(v, normal) < std::min(0.5, before)) { m_point[v] = p; continue; }
+      m_surface_face[v] = face;
+      ++moved;
+    }
+    return moved;
+  }
+
+  /// A protrusion of a cell or two (a hand, the tip of an ear) is cut off by
+  /// quads whose vertices sit on the lattice around it. The surface points
+  /// farthest from the quads (beyond `m_capture_distance` mean edges),
+  /// farthest first, each take the nearest free vertex of the quad nearest to
+  /// them, moved by at most 1.5 mean edges and only where no quad around it
+  /// gets a corner below 0.3 (or worse than it had). The vertices around a
+  /// moved one stay in this pass, so a protrusion takes one vertex per pass.
+  /// Measured at 4000 quads, pose 0, passes 0 -> 3 (Hausdorff / diagonal,
+  /// scaled Jacobian p5): samba 2.11 -> 1.36 %, 0.88 -> 0.83; horse 1.38 ->
+  /// 1.07 %, 0.78; cube, cylinder unchanged (nothing that far).
+  std::size_t capture() {
+    if (m_capture.empty() || !(m_mean_edge > 0.)) return 0;
+    using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+    using Triangles = std::vector<K::Triangle_3>;
+    using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_triangle_primitive<K, Triangles::const_iterator>>>;
+    auto point = [&](std::uint32_t v) { return K::Point_3(m_point[v].x(), m_point[v].y(), m_point[v].z()); };
+    Triangles triangles;
+    std::vector<std::uint32_t> quad_of;
+    for (std::uint32_t f = 0; f < m_face.size(); ++f) {
+      if (!m_face_alive[f]) continue;
+      const Quad& q = m_face[f];
+      for (const K::Triangle_3& t : {K::Triangle_3(point(q[0]), point(q[1]), point(q[2])), K::Triangle_3(point(q[0]), point(q[2]), point(q[3]))})
+        if (!t.is_degenerate()) { triangles.push_back(t); quad_of.push_back(f); }
+    }
+    if (triangles.empty()) return 0;
+    Tree tree(triangles.cbegin(), triangles.cend());
+    tree.build();
+    tree.accelerate_distance_queries();
+    std::vector<double> distance(m_capture.size());
+    std::vector<std::uint32_t> nearest_quad(m_capture.size());
+    with_threads(m_threads, [&] {
+      parallel_for_each_index(m_capture.size(), m_threads, [&](std::size_t i) {
+        const Eigen::Vector3d& p = m_capture[i].point;
+        const K::Point_3 x(p.x(), p.y(), p.z());
+        const auto hit = tree.closest_point_and_primitive(x);
+        distance[i] = std::sqrt(CGAL::squared_distance(x, hit.first));
+        nearest_quad[i] = quad_of[std::size_t(hit.second - triangles.cbegin())];
+      });
+    });
+    std::vector<std::uint32_t> order;
+    for (std::uint32_t i = 0; i < m_capture.size(); ++i)
+      if (distance[i] > m_capture_distance * m_mean_edge) order.push_back(i);
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return distance[a] != distance[b] ? distance[a] > distance[b] : a < b;
+    });
+    std::vector<char> stays(m_point.size(), 0);
+    std::size_t moved = 0;
+    for (std::uint32_t i : order) {
+      const Eigen::Vector3d& p = m_capture[i].point;
+      std::uint32_t w = none;
+      for (std::uint32_t v : m_face[nearest_quad[i]])
+        if (!m_fixed[v] && !stays[v] && (w == none || (m_point[v] - p).norm() < (m_point[w] - p).norm())) w = v;
+      if (w == none || (m_point[w] - p).norm() > 1.5 * m_mean_edge) continue;
+      const Eigen::Vector3d normal = normal_of(m_faces_of[w]);
+      const double before = worst_corner_around(w, normal);
+      const Eigen::Vector3d was = m_point[w];
+      m_point[w] = p;
+      if (worst_corner_around(w, normal) < std::min(0.3, before)) { m_point[w] = was; continue; }
+      m_surface_face[w] = m_capture[i].face;
+      stays[w] = 1;
+      for (std::uint32_t n : neighbours(w)) stays[n] = 1;
+      ++moved;
+    }
+    return moved;
   }
 
   bool write_output(Mesh& out) {

@@ -2,6 +2,7 @@
 #ifndef CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTERNAL_SHEET_PROJECTION_H
 #define CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTERNAL_SHEET_PROJECTION_H
 
+#include <CGAL/Deformation_aware_quad_meshing/internal/plane_quadric.h>
 #include <CGAL/Deformation_aware_quad_meshing/internal/triangle_domain.h>
 
 #include <algorithm>
@@ -95,9 +96,50 @@ public:
     }
     Sheet_location best = on_face(p, start);
     const double radius = best.distance * (1. + 1e-9) + 1e-12 * m_d.mesh_scale;
+    for_each_face_near(p, start, radius, [&](const Sheet_location& l) {
+      if (l.distance < best.distance) best = l;
+    });
+    return best;
+  }
+
+  /// A point of the sheet moved onto the sharp edge or corner of the
+  /// reference it lies within `radius` of (the meeting line or point of the
+  /// planes of the faces within `radius`, each weighted by the area it can
+  /// have inside the ball), so that a quad mesh keeps the edges of a box
+  /// instead of cutting them. Left where it is on smooth or flat parts, and
+  /// where the feature is farther than half the radius (it belongs to the next
+  /// row of quad vertices).
+  Sheet_location onto_feature(const Sheet_location& at, double radius) const {
+    if (!(radius > 0.) || at.face >= m_d.number_of_faces()) return at;
+    Plane_quadric planes;
+    for_each_face_near(at.point, at.face, radius, [&](const Sheet_location& l) {
+      if (m_d.degenerate[l.face]) return;
+      const double disk = 3.14159265358979323846 * (radius * radius - l.distance * l.distance);
+      planes.add(l.point, m_d.unit_normals[l.face], std::min(m_d.areas[l.face], disk));
+    });
+    int rank = 0;
+    const Eigen::Vector3d x = planes.minimizer_near(at.point, sharp_feature_eigenvalue_ratio, rank);
+    if (rank < 2 || (x - at.point).norm() > 0.5 * radius) return at;
+    return closest(x, at.face);
+  }
+
+  /// Two planes at dihedral angle t with equal weights have eigenvalue ratio
+  /// tan^2(t/2): 0.2 is t = 48 deg, while a smooth piece whose normals spread
+  /// by s over the ball stays near s^2/12 (below 0.2 up to s = 90 deg).
+  static constexpr double sharp_feature_eigenvalue_ratio = 0.2;
+
+  const Triangle_domain<TriangleMesh>& domain() const { return m_d; }
+
+private:
+  /// Visits (with p's nearest point on it) every face of the sheet of `start`
+  /// within `radius` of p, reached from `start` through faces within it and
+  /// shared vertices; `start` first, whatever its distance.
+  template <typename Visit>
+  void for_each_face_near(const Eigen::Vector3d& p, std::uint32_t start, double radius, Visit visit) const {
     if (++m_epoch == 0) { std::fill(m_mark.begin(), m_mark.end(), 0); m_epoch = 1; }
     m_queue.assign(1, start);
     m_mark[start] = m_epoch;
+    visit(on_face(p, start));
     for (std::size_t i = 0; i < m_queue.size(); ++i) {
       const auto& t = m_d.triangles[m_queue[i]];
       for (int k = 0; k < 3; ++k)
@@ -108,15 +150,11 @@ public:
           const Sheet_location l = on_face(p, g);
           if (l.distance > radius) continue;
           m_queue.push_back(g);
-          if (l.distance < best.distance) best = l;
+          visit(l);
         }
     }
-    return best;
   }
 
-  const Triangle_domain<TriangleMesh>& domain() const { return m_d; }
-
-private:
   Sheet_location on_face(const Eigen::Vector3d& p, std::uint32_t f) const {
     const auto& t = m_d.triangles[f];
     Sheet_location l = closest_on_triangle(p, m_d.reference_points[t[0]], m_d.reference_points[t[1]], m_d.reference_points[t[2]]);
