@@ -25,14 +25,6 @@ const auto static_options = [](double faces) {
                                                  DAQM::parameters::orientation_guidance(DAQM::No_guidance())));
 };
 
-/// The static pipeline's mesh of one triangle mesh (combine reference, no
-/// guidance) and its topology.
-Topology remesh_static(const Mesh& tri, double faces, Mesh& quad) {
-  const Poses poses(tri);
-  DAQM::quadrangulate_poses(poses.reference_mesh(), poses, quad, static_options(faces));
-  return topology(quad);
-}
-
 } // namespace
 
 TEST(QuadMesh, TheSharedBoxKeepsItsSharpEdgesAndCorners) {
@@ -253,8 +245,10 @@ TEST(QuadMesh, SeveralComponentsEachKeepTheirTopology) {
     for (Vertex v : CGAL::vertices_around_face(other.halfedge(f), other)) c.push_back(map[std::size_t(v)]);
     two.add_face(c);
   }
+  const Poses poses(two);
   Mesh quad;
-  const Topology t = remesh_static(two, 1200, quad);
+  DAQM::quadrangulate_poses(poses.reference_mesh(), poses, quad, static_options(1200));
+  const Topology t = topology(quad);
   EXPECT_TRUE(t.valid);
   EXPECT_EQ(t.quads, t.faces);
   EXPECT_EQ(t.euler_characteristic, 2 + 0);  // sphere 2, torus 0

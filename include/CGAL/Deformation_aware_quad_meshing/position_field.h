@@ -20,18 +20,21 @@ struct Position_field_report {
 
 namespace internal {
 
+/// Normals of two faces (or two vertices) more than 30 degrees apart have a
+/// sharp edge between them.
+constexpr double sharp_edge_cosine = 0.8660254037844386;
+
 /// The point x nearest to p and q in the least-squares sense (|x-p|^2 + |x-q|^2)
 /// on both tangent planes (n.x = n.p, m.x = m.q): x = (p+q)/2 + a n + b m with
-/// the 2x2 system of the two plane equations for (a, b). The small term added to
-/// its determinant makes parallel planes give the midpoint, and so do normals
-/// less than 30 degrees apart (no sharp edge between them). Planes that meet farther than |p - q| from the midpoint (nearly opposite
-/// normals, across a thin part such as a finger) do not meet at an edge
-/// between p and q: the midpoint then too.
+/// the 2x2 system of the two plane equations for (a, b); the small term added
+/// to its determinant keeps it finite for parallel planes. Planes that meet
+/// farther than |p - q| from the midpoint (nearly opposite normals, across a
+/// thin part such as a finger) do not meet at an edge between p and q: the
+/// midpoint then.
 inline Eigen::Vector3d tangent_planes_meeting_point(const Eigen::Vector3d& p, const Eigen::Vector3d& n,
                                                     const Eigen::Vector3d& q, const Eigen::Vector3d& m) {
   const Eigen::Vector3d c = 0.5 * (p + q);
   const double dn = n.dot(p - c), dm = m.dot(q - c), k = n.dot(m);
-  if (k > 0.8660254037844386) return c;
   const double det = 1. - k * k + 1e-4;
   const Eigen::Vector3d x = c + ((dn - k * dm) / det) * n + ((dm - k * dn) / det) * m;
   return (x - c).squaredNorm() <= (p - q).squaredNorm() ? x : c;
@@ -76,7 +79,7 @@ public:
     if (!m_near_sharp || !((*m_near_sharp)[i] || (*m_near_sharp)[j])) return false;
     const Eigen::Vector3d line = m_l.normal[i].cross(m_l.normal[j]);
     const double length = line.norm();
-    if (!(length > 0.5)) return false;  // normals under 30 degrees apart: no sharp edge between them
+    if (!(length > std::sqrt(1. - sharp_edge_cosine * sharp_edge_cosine))) return false;  // no sharp edge between them
     const Eigen::Matrix<double, 3, 2>& b = m_frames[i].basis;
     const double along = std::max(std::abs(line.dot(b.col(0))) / b.col(0).norm(), std::abs(line.dot(b.col(1))) / b.col(1).norm());
     return along >= 0.9659258262890683 * length;
@@ -168,7 +171,7 @@ std::vector<std::vector<char>> near_sharp_edges(const Domain& d, const std::vect
     for (int k = 0; k < 3; ++k) {
       const std::int64_t g = d.face_neighbours[f][k];
       if (g < std::int64_t(f) || d.degenerate[f] || d.degenerate[std::size_t(g)] ||
-          d.unit_normals[f].dot(d.unit_normals[std::size_t(g)]) >= 0.8660254037844386)
+          d.unit_normals[f].dot(d.unit_normals[std::size_t(g)]) >= sharp_edge_cosine)
         continue;
       for (std::uint32_t v : d.triangles[f]) sharp[0][v] = 1;
       for (std::uint32_t v : d.triangles[std::size_t(g)]) sharp[0][v] = 1;

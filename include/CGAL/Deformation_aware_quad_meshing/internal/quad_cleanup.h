@@ -367,8 +367,7 @@ private:
   /// within half an edge of the new quads: a doublet or a collapse at the tip
   /// of an ear would cut the tip off.
   bool keeps_shape(const Eigen::Vector3d& removed, const std::vector<Quad>& quads) const {
-    using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-    auto point = [&](std::uint32_t v) { return K::Point_3(m_point[v].x(), m_point[v].y(), m_point[v].z()); };
+    using K = Kernel;
     const K::Point_3 r(removed.x(), removed.y(), removed.z());
     double best = std::numeric_limits<double>::infinity();
     for (const Quad& q : quads)
@@ -379,6 +378,19 @@ private:
           if (!t.is_degenerate()) best = std::min(best, CGAL::squared_distance(r, t));
       }
     return best <= 0.25 * m_mean_edge * m_mean_edge;
+  }
+  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+  Kernel::Point_3 point(std::uint32_t v) const { return {m_point[v].x(), m_point[v].y(), m_point[v].z()}; }
+  /// Moves v to p if no quad around it then has a corner below `threshold`
+  /// (or worse than its worst before), against the normal of those quads.
+  bool move_if_square(std::uint32_t v, const Eigen::Vector3d& p, double threshold) {
+    const Eigen::Vector3d normal = normal_of(m_faces_of[v]);
+    const double before = worst_corner_around(v, normal);
+    const Eigen::Vector3d was = m_point[v];
+    m_point[v] = p;
+    if (worst_corner_around(v, normal) >= std::min(threshold, before)) return true;
+    m_point[v] = was;
+    return false;
   }
   Eigen::Vector3d normal_of(const std::vector<std::uint32_t>& faces) const {
     Eigen::Vector3d n = Eigen::Vector3d::Zero();
@@ -659,11 +671,7 @@ private:
       Eigen::Vector3d p, n;
       std::uint32_t face = m_surface_face[v];
       m_project(m_point[v], face, p, n);
-      if (p == m_point[v]) continue;
-      const Eigen::Vector3d normal = normal_of(m_faces_of[v]);
-      const double before = worst_corner_around(v, normal);
-      std::swap(p, m_point[v]);
-      if (worst_corner_around(v, normal) < std::min(0.5, before)) { m_point[v] = p; continue; }
+      if (p == m_point[v] || !move_if_square(v, p, 0.5)) continue;
       m_surface_face[v] = face;
       ++moved;
     }
@@ -682,10 +690,9 @@ private:
   /// 1.07 %, 0.78; cube, cylinder unchanged (nothing that far).
   std::size_t capture() {
     if (m_capture.empty() || !(m_mean_edge > 0.)) return 0;
-    using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+    using K = Kernel;
     using Triangles = std::vector<K::Triangle_3>;
     using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_triangle_primitive<K, Triangles::const_iterator>>>;
-    auto point = [&](std::uint32_t v) { return K::Point_3(m_point[v].x(), m_point[v].y(), m_point[v].z()); };
     Triangles triangles;
     std::vector<std::uint32_t> quad_of;
     for (std::uint32_t f = 0; f < m_face.size(); ++f) {
@@ -722,12 +729,7 @@ private:
       std::uint32_t w = none;
       for (std::uint32_t v : m_face[nearest_quad[i]])
         if (!m_fixed[v] && !stays[v] && (w == none || (m_point[v] - p).norm() < (m_point[w] - p).norm())) w = v;
-      if (w == none || (m_point[w] - p).norm() > 1.5 * m_mean_edge) continue;
-      const Eigen::Vector3d normal = normal_of(m_faces_of[w]);
-      const double before = worst_corner_around(w, normal);
-      const Eigen::Vector3d was = m_point[w];
-      m_point[w] = p;
-      if (worst_corner_around(w, normal) < std::min(0.3, before)) { m_point[w] = was; continue; }
+      if (w == none || (m_point[w] - p).norm() > 1.5 * m_mean_edge || !move_if_square(w, p, 0.3)) continue;
       m_surface_face[w] = m_capture[i].face;
       stays[w] = 1;
       for (std::uint32_t n : neighbours(w)) stays[n] = 1;
