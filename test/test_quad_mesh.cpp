@@ -31,7 +31,8 @@ TEST(QuadMesh, TheSharedBoxKeepsItsSharpEdgesAndCorners) {
   // No crease option: the position field compares lattices across a sharp
   // edge where the tangent planes meet, and the clean-up puts the vertices
   // next to it on it. Before, a strip of quads cut every edge (Hausdorff
-  // 1.08 % of the diagonal against QuadriFlow's 0.79 %; now 0.71 %).
+  // 1.08 % of the diagonal against QuadriFlow's 0.79 %; 0.71 %, then 0.01 %
+  // with cluster points raised onto their members, see the samba test).
   const std::string dir = shared_data_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
   if (shared_sets_present(dir, {"cube"}).empty()) GTEST_SKIP() << "no cube set";
@@ -69,6 +70,27 @@ TEST(QuadMesh, TheSharedBoxKeepsItsSharpEdgesAndCorners) {
       // meet the edge at a shear (the 1 x 1 ends are not a whole number of cells).
       EXPECT_GT(double(on), 0.7 * d.norm() / edge - 1.) << "edge " << corner[a].transpose() << " - " << corner[b].transpose();
     }
+}
+
+TEST(QuadMesh, SambasHandOnHerHipIsNotCutOff) {
+  // A ridge two cells across: the re-solved lattice takes chords over it, and
+  // clusters on its crest were placed on its flanks, so the quads cut it off
+  // and the protrusion capture then pulled spikes out of them. Pose 0, 4000
+  // quads, Hausdorff / diagonal: 1.37 % before the cluster points were raised
+  // onto their members (1.96 % without the capture), 0.84 % after;
+  // QuadriFlow 1.25 % (../shared/tools/quality-vs-peers.sh).
+  const std::string dir = shared_data_dir();
+  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
+  if (shared_sets_present(dir, {"samba"}).empty()) GTEST_SKIP() << "no samba set";
+  const Poses poses = DAQM::read_pose_set({dir + "/samba/0000.obj"});
+  Mesh quad;
+  const auto r = DAQM::quadrangulate_poses(
+      poses.reference_mesh(), poses, quad,
+      DAQM::parameters::number_of_output_faces(4000., DAQM::parameters::extremal_combiner(DAQM::Reference_combiner())));
+  ASSERT_TRUE(topology(quad).valid);
+  const DAQM::Quad_mesh_evaluation e = DAQM::evaluate_quad_mesh(poses.reference_mesh(), poses, quad, r.embedding,
+                                                                DAQM::parameters::hausdorff_error_bound(1e-4));
+  EXPECT_LT(e.poses[0].hausdorff_relative, 0.0125);
 }
 
 TEST(QuadMesh, ClosedGenusZeroAndOneStayClosedWithTheirEulerCharacteristic) {

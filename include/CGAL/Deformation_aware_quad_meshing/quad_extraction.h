@@ -198,7 +198,7 @@ private:
       const std::vector<std::uint32_t>& mem = members[std::uint32_t(v)];
       Eigen::Vector3d mean = Eigen::Vector3d::Zero();
       for (std::uint32_t m : mem) mean += m_q[m];
-      const Work_kernel::Point_3 target = to_point(mean / double(mem.size()));
+      mean /= double(mem.size());
       // A corner stays a vertex: of the boundary or of feature lines (the
       // first member met), else a cone point of the surface (a box corner:
       // angle deficit over 30 deg; the deepest member).
@@ -220,6 +220,7 @@ private:
         m_face_of[v] = any_face(std::uint32_t(kept));
         continue;
       }
+      const Work_kernel::Point_3 target = to_point(boundary ? mean : lifted_onto_members(mean, mem));
       double best = std::numeric_limits<double>::infinity();
       Work_kernel::Point_3 placed = m_work.point(v);
       std::uint32_t placed_on = any_face(mem.front());
@@ -243,6 +244,29 @@ private:
       m_work.point(v) = placed;
       m_face_of[v] = placed_on;
     }
+  }
+
+  /// The mean lattice point of a cluster on a strongly convex part lies
+  /// inside the surface (the re-solved lattice takes chords there): raised
+  /// along the members' mean normal to the height of their mean point, so that
+  /// the nearest of their triangles lies under it and not beside it. Without
+  /// it, on a ridge a cell or two across (samba's hand on the hip) the point
+  /// was nearer the flanks than the crest, no vertex landed on the crest and
+  /// the quads cut it off (Hausdorff 1.96 % of the diagonal at 4000 quads).
+  /// Only raised: a point on a sharp edge lies above its members' mean point
+  /// and stays there (lowered, the shared box lost vertices off an edge).
+  Eigen::Vector3d lifted_onto_members(const Eigen::Vector3d& point, const std::vector<std::uint32_t>& members) const {
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
+    for (std::uint32_t m : members) {
+      centre += m_d.reference_points[m];
+      for (std::size_t k = m_d.vertex_face_offsets[m]; k < m_d.vertex_face_offsets[m + 1]; ++k)
+        normal += m_d.unit_normals[m_d.vertex_faces[k]];
+    }
+    centre /= double(members.size());
+    const double length = normal.norm();
+    if (!(length > 0.)) return point;
+    normal /= length;
+    return point + std::max(0., normal.dot(centre - point)) * normal;
   }
 
   bool is_feature(Halfedge h) const { return m_work.is_border(CGAL::edge(h, m_work)) || m_feature[CGAL::edge(h, m_work)]; }
