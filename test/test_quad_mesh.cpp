@@ -341,14 +341,15 @@ TEST(QuadMesh, AMouthShutInPoseZeroOpensWithoutQuadsAcrossIt) {
     const double diag = e.bounding_box_diagonal;
     double off = 0.;
     for (const auto& [a, b] : quad_boundary) off = std::max(off, distance_to_segments(0.5 * (a + b), input_boundary));
-    // Chords of the lips: 0.14-0.56 % in the open pose at 1000-4000 quads,
-    // the most where a mouth corner's first edge is 2.5 cells long.
-    EXPECT_LT(off, 0.01 * diag) << "pose " << i;
+    // Chords of the lips in the open pose at 1000-4000 quads: 0.14-0.47 %
+    // of the diagonal where a mouth corner's first edge was up to 3.5 cells
+    // long, 0.10-0.20 % with the boundary vertices slid to even the edges out.
+    EXPECT_LT(off, 0.002 * diag) << "pose " << i;
     EXPECT_NEAR(total_length(quad_boundary), total_length(input_boundary), 0.05 * total_length(input_boundary)) << "pose " << i;
   }
-  // Measured 1.0-4.0 x pose 0's Hausdorff distance at 1000-4000 quads (1.0 at
-  // 2000): the chords at the mouth's corners (doc/extraction.md).
-  EXPECT_LT(e.worst.hausdorff_relative, 4. * e.poses[0].hausdorff_relative);
+  // Measured 1.0-4.0 x pose 0's Hausdorff distance at 1000-4000 quads (the
+  // chords at the mouth's corners), 1.0-1.44 x with the boundary slid.
+  EXPECT_LT(e.worst.hausdorff_relative, 2. * e.poses[0].hausdorff_relative);
 }
 
 TEST(QuadMesh, SheetProjectionStaysOnTheSheetItStartsOn) {

@@ -93,6 +93,7 @@ void run_remesh(const Remesh_options& o) {
     j["cleanup"] = {{"doublets", c.doublets}, {"diagonal_collapses", c.diagonal_collapses},
                     {"edge_rotations", c.edge_rotations}, {"vertex_splits", c.vertex_splits}, {"passes", c.passes},
                     {"relaxed_vertices", c.relaxed_vertices}, {"settled_vertices", c.settled_vertices},
+                    {"slid_boundary_vertices", c.slid_boundary_vertices},
                     {"captured_points", c.captured_points},
                     {"valence_energy_before", c.valence_energy_before},
                     {"valence_energy_after", c.valence_energy_after}, {"reverted", c.reverted}};

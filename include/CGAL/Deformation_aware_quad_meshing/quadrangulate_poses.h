@@ -193,6 +193,14 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     on = l.point;
     n = domain.frames[l.face].n;
   };
+  const internal::Quad_cleanup::Boundary_projection slide = [&](const Eigen::Vector3d& p, std::uint32_t& face,
+                                                                Eigen::Vector3d& on) {
+    const internal::Sheet_location l = sheets.closest_on_boundary(p, face, 64);
+    if (!std::isfinite(l.distance)) return false;
+    face = l.face;
+    on = l.point;
+    return true;
+  };
 
   // Position field and extraction, rescaling h until the face count fits.
   internal::Work_mesh best;
@@ -278,9 +286,11 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
         reference_vertices.push_back({domain.reference_points[v], domain.vertex_faces[domain.vertex_face_offsets[v]]});
     best = internal::Quad_cleanup(best, project)
                .capturing(std::move(reference_vertices), 0.5, field_options.threads)
+               .sliding_on_boundary(slide)
                .run(relaxation, relaxed, false);
     report.cleanup.captured_points = relaxed.captured_points;
     report.cleanup.relaxed_vertices = relaxed.relaxed_vertices;
+    report.cleanup.slid_boundary_vertices = relaxed.slid_boundary_vertices;
     report.cleanup.reverted = report.cleanup.reverted || relaxed.reverted;
   }
   report.faces = best.number_of_faces();

@@ -3,6 +3,7 @@
 #define CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTERNAL_QUAD_CLEANUP_H
 
 #include <CGAL/Deformation_aware_quad_meshing/internal/parallel.h>
+#include <CGAL/Deformation_aware_quad_meshing/rosy_field.h>
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -35,6 +36,7 @@ struct Quad_cleanup_report {
   std::size_t relaxed_vertices = 0;    ///< vertices moved by the tangential relaxation
   std::size_t captured_points = 0;     ///< vertices moved onto surface points the quads missed (protrusions)
   std::size_t settled_vertices = 0;    ///< vertices moved by projecting them again (onto sharp edges and corners)
+  std::size_t slid_boundary_vertices = 0;  ///< boundary vertices slid along the boundary (edges evened out)
   long valence_energy_before = 0, valence_energy_after = 0;  ///< sum of (valence - 4)^2, interior vertices
   bool reverted = false;               ///< the result failed the topology check: the input was kept
 };
@@ -65,6 +67,17 @@ public:
                                         Eigen::Vector3d& normal)>;
 
   Quad_cleanup(const Mesh& quads, Projection project) : m_input(quads), m_project(std::move(project)) {}
+  /// Nearest point to p on the reference's boundary line through a boundary
+  /// edge of `face`, followed along it (see
+  /// `Sheet_projector::closest_on_boundary`); `face` becomes the face of the
+  /// result. False if there is none.
+  using Boundary_projection = std::function<bool(const Eigen::Vector3d& p, std::uint32_t& face, Eigen::Vector3d& on_boundary)>;
+  /// The relaxation also slides boundary vertices along the boundary (see
+  /// `slide_boundary()`).
+  Quad_cleanup& sliding_on_boundary(Boundary_projection project) {
+    m_boundary_project = std::move(project);
+    return *this;
+  }
 
   /// A point of the reference surface and a face it lies on.
   struct Surface_point {
@@ -113,6 +126,7 @@ public:
       if (changed == 0) break;
     }
     report.valence_energy_after = valence_energy();
+    report.slid_boundary_vertices = slide_boundary(4 * relaxation_iterations);
     report.relaxed_vertices = relax(relaxation_iterations);
     for (int pass = 0; pass < 3; ++pass) {  // a moved vertex's neighbours may move in the next pass
       const std::size_t moved = capture();
@@ -162,6 +176,7 @@ private:
   std::vector<std::vector<std::uint32_t>> m_faces_of;  // kept up to date by every change
   std::set<std::pair<std::uint32_t, std::uint32_t>> m_feature_edges;
   std::vector<Undo> m_log;
+  Boundary_projection m_boundary_project;
   std::vector<Surface_point> m_capture;
   double m_capture_distance = 0.;
   int m_threads = 1;
@@ -676,6 +691,64 @@ private:
       ++moved;
     }
     return moved;
+  }
+
+  /// Boundary vertices slid along the reference's boundary toward the middle
+  /// of their two boundary neighbours, in Jacobi steps as in `relax()`, so
+  /// that the boundary edges even out. Near a mouth corner the extraction
+  /// leaves one lip with a cell fewer than the other, its first edge up to 3.5
+  /// cells long, and in the open pose that edge cuts the corner off. Corners
+  /// of the quad boundary (a turn of over 45 degrees in pose 0, see
+  /// `is_line_corner`: a shut mouth's corners are cusps) and crease ends stay;
+  /// a move is kept where no quad around the vertex gets a corner below 0.3
+  /// (or worse than it had), and no vertex goes farther than 1.5 mean edges.
+  std::size_t slide_boundary(int iterations) {
+    if (!m_boundary_project || iterations <= 0) return 0;
+    std::vector<std::array<std::uint32_t, 2>> along(m_point.size(), {none, none});  // previous, next
+    std::vector<int> border_in(m_point.size(), 0);
+    for (auto h : m_input.halfedges())
+      if (m_input.is_border(h)) {
+        const std::uint32_t a = std::uint32_t(m_input.source(h)), b = std::uint32_t(m_input.target(h));
+        along[b][0] = a;
+        along[a][1] = b;
+        ++border_in[b];
+      }
+    std::vector<char> slides(m_point.size(), 0);
+    for (std::uint32_t v = 0; v < m_point.size(); ++v) {
+      const auto [a, b] = along[v];
+      if (border_in[v] != 1 || a == none || b == none || m_faces_of[v].empty()) continue;
+      if (is_line_corner(m_point[a] - m_point[v], m_point[b] - m_point[v])) continue;
+      slides[v] = 1;
+    }
+    for (const auto& [a, b] : m_feature_edges)
+      if (!is_border_edge(a, b)) slides[a] = slides[b] = 0;
+    std::vector<char> moved(m_point.size(), 0);
+    const std::vector<Eigen::Vector3d> start = m_point;
+    for (int it = 0; it < iterations; ++it) {
+      std::vector<Eigen::Vector3d> next = m_point;
+      std::vector<std::uint32_t> next_face = m_surface_face;
+      for (std::uint32_t v = 0; v < m_point.size(); ++v) {
+        if (!slides[v]) continue;
+        const Eigen::Vector3d middle = 0.5 * (m_point[along[v][0]] + m_point[along[v][1]]);
+        Eigen::Vector3d p;
+        std::uint32_t on = m_surface_face[v];
+        if (!m_boundary_project(m_point[v] + 0.5 * (middle - m_point[v]), on, p) ||
+            (p - start[v]).norm() > 3. * m_mean_edge)
+          continue;
+        next[v] = p;
+        next_face[v] = on;
+      }
+      for (std::uint32_t v = 0; v < m_point.size(); ++v) {
+        if (next[v] == m_point[v] || !move_if_square(v, next[v], 0.3)) continue;
+        moved[v] = 1;
+        m_surface_face[v] = next_face[v];
+      }
+    }
+    return std::size_t(std::count(moved.begin(), moved.end(), 1));
+  }
+  bool is_border_edge(std::uint32_t a, std::uint32_t b) const {
+    const auto h = m_input.halfedge(Mesh::Vertex_index(a), Mesh::Vertex_index(b));
+    return h != Mesh::null_halfedge() && m_input.is_border(m_input.edge(h));
   }
 
   /// A protrusion of a cell or two (a hand, the tip of an ear) is cut off by
