@@ -3,6 +3,8 @@
 
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 
+#include <map>
+
 using namespace daqm_test;
 
 namespace {
@@ -327,7 +329,7 @@ TEST(QuadMesh, AMouthShutInPoseZeroOpensWithoutQuadsAcrossIt) {
   const Poses poses = DAQM::make_mouth_poses(3);
   const Mesh& ref = poses.reference_mesh();
   Mesh quad;
-  const auto r = DAQM::quadrangulate_poses(ref, poses, quad, DAQM::parameters::number_of_output_faces(2000.));
+  const auto r = DAQM::quadrangulate_poses(ref, poses, quad, DAQM::parameters::number_of_output_faces(4000.));
   const Topology t = topology(quad);
   ASSERT_TRUE(t.valid);
   EXPECT_EQ(t.quads, t.faces);
@@ -342,14 +344,66 @@ TEST(QuadMesh, AMouthShutInPoseZeroOpensWithoutQuadsAcrossIt) {
     double off = 0.;
     for (const auto& [a, b] : quad_boundary) off = std::max(off, distance_to_segments(0.5 * (a + b), input_boundary));
     // Chords of the lips in the open pose at 1000-4000 quads: 0.14-0.47 %
-    // of the diagonal where a mouth corner's first edge was up to 3.5 cells
-    // long, 0.10-0.20 % with the boundary vertices slid to even the edges out.
+    // of the diagonal (0.47 % at 4000) where a mouth corner's first edge was
+    // up to 3.5 cells long, 0.10-0.20 % (0.11 %) with the boundary vertices
+    // slid to even the edges out.
     EXPECT_LT(off, 0.002 * diag) << "pose " << i;
     EXPECT_NEAR(total_length(quad_boundary), total_length(input_boundary), 0.05 * total_length(input_boundary)) << "pose " << i;
   }
-  // Measured 1.0-4.0 x pose 0's Hausdorff distance at 1000-4000 quads (the
-  // chords at the mouth's corners), 1.0-1.44 x with the boundary slid.
+  // Measured 1.0-4.0 x pose 0's Hausdorff distance at 1000-4000 quads (3.98
+  // at 4000: the chords at the mouth's corners), 1.0-1.44 x (1.12) with the
+  // boundary slid.
   EXPECT_LT(e.worst.hausdorff_relative, 2. * e.poses[0].hausdorff_relative);
+}
+
+TEST(QuadMesh, BoundaryProjectionKeepsToItsOwnLipOfAShutSlit) {
+  // A 4 x 2 grid of unit squares, x in [-1, 3], y in [-1, 1], cut along y = 0
+  // from x = 0 to x = 3: there the upper and the lower lip have their own
+  // vertices at the same points, and (0, 0) is a cusp of the boundary loop.
+  Mesh m;
+  std::map<std::pair<int, int>, Vertex> upper, lower;
+  for (int x = -1; x <= 3; ++x)
+    for (int y = -1; y <= 1; ++y) {
+      const Vertex v = m.add_vertex(Point(x, y, 0));
+      upper[{x, y}] = v;
+      lower[{x, y}] = y == 0 && x > 0 ? m.add_vertex(Point(x, y, 0)) : v;
+    }
+  std::map<std::pair<int, int>, std::uint32_t> slit_face;  // per square, its triangle with an edge on y = 0
+  for (int x = -1; x < 3; ++x)
+    for (int y = -1; y < 1; ++y) {
+      auto& g = y < 0 ? lower : upper;
+      const Vertex a = g[{x, y}], b = g[{x + 1, y}], c = g[{x + 1, y + 1}], d = g[{x, y + 1}];
+      const auto f0 = m.add_face(a, b, c), f1 = m.add_face(a, c, d);
+      slit_face[{x, y}] = std::uint32_t(y < 0 ? f1 : f0);
+    }
+  const DAQM::internal::Triangle_domain<Mesh> d(m, m.points());
+  const DAQM::internal::Sheet_projector<Mesh> sheets(d);
+  auto on_upper_lip = [&](std::uint32_t f) {
+    for (int x = 0; x < 3; ++x)
+      if (f == slit_face[{x, 0}] || f == slit_face[{x, 0}] + 1) return true;
+    return false;
+  };
+  auto on_lower_lip = [&](std::uint32_t f) {
+    for (int x = 0; x < 3; ++x)
+      if (f == slit_face[{x, -1}] || f + 1 == slit_face[{x, -1}]) return true;
+    return false;
+  };
+  for (const double side : {0.05, -0.05}) {
+    // From either lip, whichever side of the slit the point is on.
+    const auto up = sheets.closest_on_boundary(Eigen::Vector3d(0.5, side, 0.), slit_face[{1, 0}], 64);
+    EXPECT_NEAR(up.distance, 0.05, 1e-12);
+    EXPECT_TRUE(on_upper_lip(up.face)) << "face " << up.face;
+    EXPECT_NEAR((up.point - Eigen::Vector3d(0.5, 0., 0.)).norm(), 0., 1e-12);
+    const auto down = sheets.closest_on_boundary(Eigen::Vector3d(0.5, side, 0.), slit_face[{1, -1}], 64);
+    EXPECT_NEAR(down.distance, 0.05, 1e-12);
+    EXPECT_TRUE(on_lower_lip(down.face)) << "face " << down.face;
+  }
+  // The walk stops at the cusp: a point past it ends there, on the same lip.
+  const auto past = sheets.closest_on_boundary(Eigen::Vector3d(-0.5, 0.02, 0.), slit_face[{2, 0}], 64);
+  EXPECT_NEAR((past.point - Eigen::Vector3d(0., 0., 0.)).norm(), 0., 1e-12);
+  EXPECT_TRUE(on_upper_lip(past.face));
+  // And never walks farther than asked: one edge from x in [2, 3].
+  EXPECT_NEAR(sheets.closest_on_boundary(Eigen::Vector3d(0.5, 0.05, 0.), slit_face[{2, 0}], 1).point.x(), 1., 1e-12);
 }
 
 TEST(QuadMesh, SheetProjectionStaysOnTheSheetItStartsOn) {
