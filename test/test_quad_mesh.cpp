@@ -4,6 +4,7 @@
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 
 #include <map>
+#include <optional>
 
 using namespace daqm_test;
 
@@ -27,6 +28,23 @@ const auto static_options = [](double faces) {
                                                  DAQM::parameters::orientation_guidance(DAQM::No_guidance())));
 };
 
+/// Pose 0 of a shared set, or nothing if the shared data or the set is absent.
+std::optional<Poses> shared_pose_zero(const std::string& set) {
+  const std::string dir = shared_data_dir();
+  if (dir.empty() || shared_sets_present(dir, {set}).empty()) return std::nullopt;
+  return DAQM::read_pose_set({dir + "/" + set + "/0000.obj"});
+}
+
+/// The quality run's setting (../shared/tools/quality-vs-peers.sh): 4000
+/// quads, Euclidean metric, combine reference; the mesh must be valid.
+DAQM::Quadrangulation<Mesh> quality_run_mesh(const Poses& poses, Mesh& quad) {
+  auto r = DAQM::quadrangulate_poses(
+      poses.reference_mesh(), poses, quad,
+      DAQM::parameters::number_of_output_faces(4000., DAQM::parameters::extremal_combiner(DAQM::Reference_combiner())));
+  EXPECT_TRUE(topology(quad).valid);
+  return r;
+}
+
 } // namespace
 
 TEST(QuadMesh, TheSharedBoxKeepsItsSharpEdgesAndCorners) {
@@ -35,13 +53,10 @@ TEST(QuadMesh, TheSharedBoxKeepsItsSharpEdgesAndCorners) {
   // next to it on it. Before, a strip of quads cut every edge (Hausdorff
   // 1.08 % of the diagonal against QuadriFlow's 0.79 %; 0.71 %, then 0.01 %
   // with cluster points raised onto their members, see the samba test).
-  const std::string dir = shared_data_dir();
-  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
-  if (shared_sets_present(dir, {"cube"}).empty()) GTEST_SKIP() << "no cube set";
-  const Poses poses = DAQM::read_pose_set({dir + "/cube/0000.obj"});
+  const std::optional<Poses> poses = shared_pose_zero("cube");
+  if (!poses) GTEST_SKIP() << "the shared cube set is absent";
   Mesh quad;
-  DAQM::quadrangulate_poses(poses.reference_mesh(), poses, quad,
-                            DAQM::parameters::number_of_output_faces(4000., DAQM::parameters::extremal_combiner(DAQM::Reference_combiner())));
+  quality_run_mesh(*poses, quad);
   const Topology t = topology(quad);
   ASSERT_TRUE(t.valid);
   EXPECT_EQ(t.quads, t.faces);
@@ -81,16 +96,12 @@ TEST(QuadMesh, SambasHandOnHerHipIsNotCutOff) {
   // quads, Hausdorff / diagonal: 1.37 % before the cluster points were raised
   // onto their members (1.96 % without the capture), 0.84 % after;
   // QuadriFlow 1.25 % (../shared/tools/quality-vs-peers.sh).
-  const std::string dir = shared_data_dir();
-  if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";
-  if (shared_sets_present(dir, {"samba"}).empty()) GTEST_SKIP() << "no samba set";
-  const Poses poses = DAQM::read_pose_set({dir + "/samba/0000.obj"});
+  const std::optional<Poses> poses = shared_pose_zero("samba");
+  if (!poses) GTEST_SKIP() << "the shared samba set is absent";
   Mesh quad;
-  const auto r = DAQM::quadrangulate_poses(
-      poses.reference_mesh(), poses, quad,
-      DAQM::parameters::number_of_output_faces(4000., DAQM::parameters::extremal_combiner(DAQM::Reference_combiner())));
+  const auto r = quality_run_mesh(*poses, quad);
   ASSERT_TRUE(topology(quad).valid);
-  const DAQM::Quad_mesh_evaluation e = DAQM::evaluate_quad_mesh(poses.reference_mesh(), poses, quad, r.embedding,
+  const DAQM::Quad_mesh_evaluation e = DAQM::evaluate_quad_mesh(poses->reference_mesh(), *poses, quad, r.embedding,
                                                                 DAQM::parameters::hausdorff_error_bound(1e-4));
   EXPECT_LT(e.poses[0].hausdorff_relative, 0.0125);
 }

@@ -701,7 +701,8 @@ private:
   /// of the quad boundary (a turn of over 45 degrees in pose 0, see
   /// `is_line_corner`: a shut mouth's corners are cusps) and crease ends stay;
   /// a move is kept where no quad around the vertex gets a corner below 0.3
-  /// (or worse than it had), and no vertex goes farther than 1.5 mean edges.
+  /// (or worse than it had), and no vertex goes farther than 3 mean edges
+  /// (1.5 stopped the vertex next to a 3.5-cell corner edge half way).
   std::size_t slide_boundary(int iterations) {
     if (!m_boundary_project || iterations <= 0) return 0;
     std::vector<std::array<std::uint32_t, 2>> along(m_point.size(), {none, none});  // previous, next

@@ -26,6 +26,21 @@ struct Sheet_location {
   double distance = std::numeric_limits<double>::infinity();
 };
 
+/// Closest point to p on side k of triangle x (from x[k] to x[k + 1]), with
+/// its barycentric coordinates in the triangle.
+inline Sheet_location closest_on_side(const Eigen::Vector3d& p, const std::array<Eigen::Vector3d, 3>& x, int k) {
+  const Eigen::Vector3d& a = x[k];
+  const Eigen::Vector3d s = x[(k + 1) % 3] - a;
+  const double t = s.squaredNorm() > 0. ? std::clamp((p - a).dot(s) / s.squaredNorm(), 0., 1.) : 0.;
+  Sheet_location l;
+  l.barycentric = Eigen::Vector3d::Zero();
+  l.barycentric[k] = 1. - t;
+  l.barycentric[(k + 1) % 3] = t;
+  l.point = a + t * s;
+  l.distance = (p - l.point).norm();
+  return l;
+}
+
 /// Closest point of triangle (a, b, c) to p, with its barycentric
 /// coordinates (Ericson, "Real-Time Collision Detection", 5.1.5); a
 /// degenerate triangle is treated as its three sides.
@@ -60,16 +75,8 @@ inline Sheet_location closest_on_triangle(const Eigen::Vector3d& p, const Eigen:
   if (sum > 0. && std::isfinite(sum)) return done(va / sum, vb / sum, vc / sum);
   // Degenerate: the nearest point of the three sides.
   Sheet_location best;
-  const std::array<Eigen::Vector3d, 3> x{a, b, c};
-  for (int k = 0; k < 3; ++k) {
-    const Eigen::Vector3d s = x[(k + 1) % 3] - x[k];
-    const double t = s.squaredNorm() > 0. ? std::clamp((p - x[k]).dot(s) / s.squaredNorm(), 0., 1.) : 0.;
-    Eigen::Vector3d bary = Eigen::Vector3d::Zero();
-    bary[k] = 1. - t;
-    bary[(k + 1) % 3] = t;
-    const Sheet_location l = done(bary[0], bary[1], bary[2]);
-    if (l.distance < best.distance) best = l;
-  }
+  for (int k = 0; k < 3; ++k)
+    if (const Sheet_location l = closest_on_side(p, {a, b, c}, k); l.distance < best.distance) best = l;
   return best;
 }
 
@@ -135,11 +142,12 @@ public:
     if (start >= m_d.number_of_faces()) return best;
     int first = -1;
     for (int k = 0; k < 3; ++k)
-      if (m_d.face_neighbours[start][k] < 0 &&
-          (first < 0 || on_edge(p, start, k).distance < on_edge(p, start, first).distance))
-        first = k;
+      if (m_d.face_neighbours[start][k] < 0)
+        if (const Sheet_location l = on_edge(p, start, k); first < 0 || l.distance < best.distance) {
+          best = l;
+          first = k;
+        }
     if (first < 0) return best;
-    best = on_edge(p, start, first);
     for (bool forward : {true, false}) {
       std::uint32_t f = start;
       int k = first;
@@ -208,16 +216,8 @@ private:
   /// p's nearest point on edge k of face f (from vertex k to vertex k + 1).
   Sheet_location on_edge(const Eigen::Vector3d& p, std::uint32_t f, int k) const {
     const auto& t = m_d.triangles[f];
-    const Eigen::Vector3d a = m_d.reference_points[t[k]], b = m_d.reference_points[t[(k + 1) % 3]];
-    const double length2 = (b - a).squaredNorm();
-    const double s = length2 > 0. ? std::clamp((p - a).dot(b - a) / length2, 0., 1.) : 0.;
-    Sheet_location l;
+    Sheet_location l = closest_on_side(p, {m_d.reference_points[t[0]], m_d.reference_points[t[1]], m_d.reference_points[t[2]]}, k);
     l.face = f;
-    l.barycentric = Eigen::Vector3d::Zero();
-    l.barycentric[k] = 1. - s;
-    l.barycentric[(k + 1) % 3] = s;
-    l.point = a + s * (b - a);
-    l.distance = (p - l.point).norm();
     return l;
   }
 
