@@ -388,7 +388,7 @@ TEST(QuadMesh, BoundaryProjectionKeepsToItsOwnLipOfAShutSlit) {
       slit_face[{x, y}] = std::uint32_t(y < 0 ? f1 : f0);
     }
   const DAQM::internal::Triangle_domain<Mesh> d(m, m.points());
-  const DAQM::internal::Sheet_projector<Mesh> sheets(d);
+  const DAQM::internal::Sheet_projector sheets(d);
   auto on_upper_lip = [&](std::uint32_t f) {
     for (int x = 0; x < 3; ++x)
       if (f == slit_face[{x, 0}] || f == slit_face[{x, 0}] + 1) return true;
@@ -433,7 +433,7 @@ TEST(QuadMesh, SheetProjectionStaysOnTheSheetItStartsOn) {
   square(0.);            // faces 2, 3: the touching sheet
   square(1., right_of_first);  // faces 4, 5: the first sheet continued
   const DAQM::internal::Triangle_domain<Mesh> d(m, m.points());
-  const DAQM::internal::Sheet_projector<Mesh> sheets(d);
+  const DAQM::internal::Sheet_projector sheets(d);
   for (std::uint32_t start : {0u, 1u, 2u, 3u}) {
     const auto l = sheets.closest(Eigen::Vector3d(0.3, 0.6, 0.2), start);
     EXPECT_NEAR(l.distance, 0.2, 1e-12);

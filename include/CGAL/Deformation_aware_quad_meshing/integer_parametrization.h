@@ -4,10 +4,9 @@
 
 #include <CGAL/Deformation_aware_quad_meshing/position_field.h>
 
-#include <Eigen/Sparse>
-#include <Eigen/IterativeLinearSolvers>
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 #include <queue>
 
@@ -323,40 +322,80 @@ void remove_flips(const Domain& d, Integer_lattice& L, Integer_parametrization_r
 /// (`anchor`) to the position field's points, which fixes the translation.
 /// The result is a lattice as even as the metric allows, with every cluster of
 /// same-point vertices at one point.
+///
+/// The normal equations (anchor I + the edges' graph Laplacian) x = rhs are
+/// solved by Jacobi-preconditioned conjugate gradients without forming the
+/// matrix: at 844k triangles its triplets and sparse copies were 130 MB of the
+/// peak. The three coordinates iterate together, each stopping on its own
+/// residual as Eigen's ConjugateGradient does column by column. The product is
+/// a gather per vertex, so its result does not depend on the thread count.
 template <typename Domain>
 std::vector<Eigen::Vector3d> solve_positions_with_offsets(const Domain& d, const Integer_lattice& L,
                                                           const std::vector<Eigen::Vector3d>& q, double anchor = 0.01,
-                                                          int iterations = 200) {
+                                                          int iterations = 200, double tolerance = 1e-8) {
+  using Column3 = Eigen::Array3d;
   const std::size_t nv = d.number_of_vertices();
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(4 * L.edge_vertices.size() + nv);
-  Eigen::MatrixXd rhs(nv, 3), x0(nv, 3);
-  for (std::size_t v = 0; v < nv; ++v) {
-    triplets.emplace_back(int(v), int(v), anchor);
-    rhs.row(v) = anchor * q[v].transpose();
-    x0.row(v) = q[v].transpose();
+  std::vector<std::size_t> offsets(nv + 1, 0);
+  for (const auto& ev : L.edge_vertices) { ++offsets[ev[0] + 1]; ++offsets[ev[1] + 1]; }
+  for (std::size_t v = 0; v < nv; ++v) offsets[v + 1] += offsets[v];
+  std::vector<std::uint32_t> neighbours(offsets.back());
+  {
+    std::vector<std::size_t> fill(offsets.begin(), offsets.end() - 1);
+    for (const auto& ev : L.edge_vertices) { neighbours[fill[ev[0]]++] = ev[1]; neighbours[fill[ev[1]]++] = ev[0]; }
   }
+  std::vector<Eigen::Vector3d> x(q), rhs(nv), r(nv), z(nv), p(nv), Ap(nv);
+  for (std::size_t v = 0; v < nv; ++v) rhs[v] = anchor * q[v];
   for (std::size_t e = 0; e < L.edge_vertices.size(); ++e) {
-    const int a = int(L.edge_vertices[e][0]), b = int(L.edge_vertices[e][1]);
-    const Eigen::Vector3d target = L.frames[std::size_t(a)].basis * L.offset[e].cast<double>();
-    triplets.emplace_back(a, a, 1.);
-    triplets.emplace_back(b, b, 1.);
-    triplets.emplace_back(a, b, -1.);
-    triplets.emplace_back(b, a, -1.);
-    rhs.row(a) -= target.transpose();
-    rhs.row(b) += target.transpose();
+    const std::uint32_t a = L.edge_vertices[e][0], b = L.edge_vertices[e][1];
+    const Eigen::Vector3d target = L.frames[a].basis * L.offset[e].cast<double>();
+    rhs[a] -= target;
+    rhs[b] += target;
   }
-  const Eigen::Index n = Eigen::Index(nv);
-  Eigen::SparseMatrix<double> A(n, n);
-  A.setFromTriplets(triplets.begin(), triplets.end());
-  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> cg;
-  cg.setMaxIterations(iterations);
-  cg.setTolerance(1e-8);
-  cg.compute(A);
-  const Eigen::MatrixXd x = cg.solveWithGuess(rhs, x0);
-  std::vector<Eigen::Vector3d> out(nv);
-  for (std::size_t v = 0; v < nv; ++v) out[v] = x.row(v).transpose();
-  return out;
+  auto diagonal = [&](std::size_t v) { return anchor + double(offsets[v + 1] - offsets[v]); };
+  auto apply = [&](const std::vector<Eigen::Vector3d>& in, std::vector<Eigen::Vector3d>& out) {
+    parallel_for_each_index(nv, 0, [&](std::size_t v) {
+      Eigen::Vector3d s = diagonal(v) * in[v];
+      for (std::size_t k = offsets[v]; k < offsets[v + 1]; ++k) s -= in[neighbours[k]];
+      out[v] = s;
+    });
+  };
+  auto dot = [&](const std::vector<Eigen::Vector3d>& u, const std::vector<Eigen::Vector3d>& w) {
+    Column3 s = Column3::Zero();
+    for (std::size_t v = 0; v < nv; ++v) s += u[v].array() * w[v].array();
+    return s;
+  };
+  apply(x, Ap);
+  for (std::size_t v = 0; v < nv; ++v) r[v] = rhs[v] - Ap[v];
+  const Column3 rhs_norm2 = dot(rhs, rhs);
+  const Column3 threshold = (tolerance * tolerance * rhs_norm2).max(std::numeric_limits<double>::min());
+  // A coordinate whose right-hand side is zero has the solution zero.
+  for (int c = 0; c < 3; ++c)
+    if (rhs_norm2[c] == 0.) for (auto& xv : x) xv[c] = 0.;
+  Eigen::Array<bool, 3, 1> active = dot(r, r) >= threshold && rhs_norm2 > 0.;
+  for (std::size_t v = 0; v < nv; ++v) p[v] = (r[v].array() / diagonal(v)).matrix();
+  Column3 r_dot_z = dot(r, p);
+  for (int i = 0; i < iterations && active.any(); ++i) {
+    apply(p, Ap);
+    const Column3 pAp = dot(p, Ap);
+    Column3 alpha = Column3::Zero();
+    for (int c = 0; c < 3; ++c) if (active[c]) alpha[c] = r_dot_z[c] / pAp[c];
+    for (std::size_t v = 0; v < nv; ++v) {
+      x[v].array() += alpha * p[v].array();
+      r[v].array() -= alpha * Ap[v].array();
+    }
+    const Column3 r_norm2 = dot(r, r);
+    for (int c = 0; c < 3; ++c) active[c] = active[c] && !(r_norm2[c] < threshold[c]);
+    if (!active.any()) break;
+    for (std::size_t v = 0; v < nv; ++v) z[v] = (r[v].array() / diagonal(v)).matrix();
+    const Column3 next = dot(r, z);
+    Column3 beta = Column3::Zero();
+    for (int c = 0; c < 3; ++c) if (active[c]) beta[c] = next[c] / r_dot_z[c];
+    r_dot_z = next;
+    for (std::size_t v = 0; v < nv; ++v)
+      for (int c = 0; c < 3; ++c)
+        if (active[c]) p[v][c] = z[v][c] + beta[c] * p[v][c];
+  }
+  return x;
 }
 
 } // namespace internal

@@ -147,9 +147,19 @@ Polygon_soup<Point> read_soup(const std::string& file, const std::string& what) 
 }
 
 /// The reference Surface_mesh of a validated soup; vertex i is point i.
+/// Room for a triangle mesh of nv vertices and nf faces, edges counted as if
+/// closed plus a margin for boundaries: grown by doubling instead, the arrays
+/// of an 844k-triangle mesh held a third more than they used.
+template <typename Point>
+void reserve_for_triangles(CGAL::Surface_mesh<Point>& mesh, std::size_t nv, std::size_t nf) {
+  using Size = typename CGAL::Surface_mesh<Point>::size_type;
+  mesh.reserve(Size(nv), Size(3 * nf / 2 + nf / 32 + 16), Size(nf));
+}
+
 template <typename Point>
 CGAL::Surface_mesh<Point> reference_mesh_from_soup(const Polygon_soup<Point>& ref, const std::string& where) {
   CGAL::Surface_mesh<Point> mesh;
+  reserve_for_triangles(mesh, ref.points.size(), ref.faces.size());
   for (const Point& p : ref.points) mesh.add_vertex(p);
   for (std::size_t f = 0; f < ref.faces.size(); ++f) {
     using V = typename CGAL::Surface_mesh<Point>::Vertex_index;

@@ -47,6 +47,7 @@ template <typename Describe>
 Work_mesh make_work_mesh(const std::vector<Eigen::Vector3d>& points,
                          const std::vector<std::array<std::uint32_t, 3>>& triangles, const Describe& describe) {
   Work_mesh m;
+  reserve_for_triangles(m, points.size(), triangles.size());
   for (const Eigen::Vector3d& p : points) m.add_vertex(to_point(p));
   for (std::size_t f = 0; f < triangles.size(); ++f) {
     const auto& t = triangles[f];

@@ -11,6 +11,7 @@
 #include <CGAL/Deformation_aware_quad_meshing/internal/reference_refinement.h>
 #include <CGAL/Deformation_aware_quad_meshing/internal/sheet_projection.h>
 
+#include <boost/property_map/function_property_map.hpp>
 #include <boost/property_map/property_map.hpp>
 
 #include <chrono>
@@ -57,12 +58,18 @@ struct Quadrangulation {
 
 namespace internal {
 
+/// Frees a vector's storage now (clear() keeps the capacity).
+template <typename T>
+void release(std::vector<T>& v) { std::vector<T>().swap(v); }
+
 /// The embedding of the extracted quad mesh: each vertex located from the
 /// face it was last projected onto (`copied` pairs the work mesh's vertices
-/// with the output's; a vertex without a face is located on every face).
+/// with the output's; a vertex without a face is located on every face;
+/// `faces` names the reference's faces by index).
 template <typename TriangleMesh, typename Copied, typename PolygonMesh>
-Quad_embedding<TriangleMesh> embed_on_sheets(const Work_mesh& work, const Copied& copied, const PolygonMesh& quad_mesh,
-                                             const Sheet_projector<TriangleMesh>& sheets) {
+Quad_embedding<TriangleMesh> embed_on_sheets(
+    const Work_mesh& work, const Copied& copied, const PolygonMesh& quad_mesh, const Sheet_projector& sheets,
+    const std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor>& faces) {
   const auto surface_face = work.property_map<Work_mesh::Vertex_index, std::uint32_t>("v:face");
   auto qim = CGAL::get_initialized_vertex_index_map(quad_mesh);
   Quad_embedding<TriangleMesh> e;
@@ -70,7 +77,7 @@ Quad_embedding<TriangleMesh> embed_on_sheets(const Work_mesh& work, const Copied
   for (const auto& [w, v] : copied) {
     const Eigen::Vector3d p = to_vector(work.point(w));
     const Sheet_location l = sheets.closest(p, surface_face.second ? surface_face.first[w] : std::uint32_t(-1));
-    e.locations[get(qim, v)] = {sheets.domain().faces[l.face], {l.barycentric[0], l.barycentric[1], l.barycentric[2]}};
+    e.locations[get(qim, v)] = {faces[l.face], {l.barycentric[0], l.barycentric[1], l.barycentric[2]}};
     if (l.distance > e.max_distance) {
       e.max_distance = l.distance;
       e.farthest_vertex = std::size_t(get(qim, v));
@@ -125,7 +132,7 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   // Metric and guidance on pose 0.
   auto t0 = Clock::now();
   const auto vpm = internal::reference_point_map(reference_mesh, np);
-  const internal::Triangle_domain<TriangleMesh> domain(reference_mesh, vpm);
+  internal::Triangle_domain<TriangleMesh> domain(reference_mesh, vpm);
   auto fim = CGAL::get_initialized_face_index_map(reference_mesh);
   std::vector<Eigen::Matrix3d> metric_of(domain.number_of_faces());
   std::vector<Guidance_direction> guidance_of(domain.number_of_faces());
@@ -147,22 +154,40 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   // 1-to-4 refinement to a third of a cell, cheburashka 592; edges to half a
   // cell, cheburashka 465, cat 770; to one cell, cheburashka 264, cat 443,
   // samba 281, in a third of the time.
-  const internal::Refined_triangles fine =
+  internal::Refined_triangles fine =
       internal::refine_long_edges(domain.reference_points, domain.triangles, metric_of, h, std::size_t(1) << 24);
   report.refinement_levels = fine.passes;
-  const internal::Work_mesh fine_mesh = internal::make_work_mesh(fine.points, fine.triangles, [&](std::size_t f) {
-    return "quadrangulate_poses: face " + std::to_string(fine.parent[f]);
-  });
-  std::vector<Eigen::Matrix3d> fine_metric(fine.triangles.size());
-  std::vector<Guidance_direction> fine_guidance(fine.triangles.size());
-  for (std::size_t f = 0; f < fine.triangles.size(); ++f) {
-    fine_metric[f] = metric_of[fine.parent[f]];
-    fine_guidance[f] = guidance_of[fine.parent[f]];
-  }
-  auto ffim = get(CGAL::face_index, fine_mesh);
-  const internal::Field_problem<internal::Work_mesh> problem(
-      fine_mesh, get(CGAL::vertex_point, fine_mesh), boost::make_iterator_property_map(fine_metric.begin(), ffim),
-      boost::make_iterator_property_map(fine_guidance.begin(), ffim), internal::crease_cosine(np));
+  // The metric and guidance per refined face are read through the parent,
+  // not copied, and the refined mesh is never built as a Surface_mesh: at 844k
+  // triangles they were 260 MB of the peak. Unrefined, the fields' domain
+  // takes the reference's arrays, which the projections below then use.
+  const bool refined = fine.passes > 0;
+  const internal::Field_problem<internal::Work_mesh> problem = [&] {
+    using Fine_face = internal::Work_mesh::Face_index;
+    const auto fine_metric = boost::make_function_property_map<Fine_face>(
+        [&](Fine_face f) { return metric_of[fine.parent[std::size_t(f)]]; });
+    const auto fine_guidance = boost::make_function_property_map<Fine_face>(
+        [&](Fine_face f) { return guidance_of[fine.parent[std::size_t(f)]]; });
+    // Refined triangles start where a Surface_mesh built from them starts its
+    // faces (halfedge(f) ends at t[0]), as when the fields ran on one: the
+    // meshes stay as measured. The fields do not depend on the rotation, but
+    // at 4000 quads its rounding alone moves single meshes (samba's Hausdorff
+    // distance 0.86 % this way, 1.36 % with the triangles as refined).
+    if (refined)
+      for (auto& t : fine.triangles) t = {t[2], t[0], t[1]};
+    internal::Triangle_geometry g = refined ? internal::Triangle_geometry(std::move(fine.points), std::move(fine.triangles))
+                                            : std::move(static_cast<internal::Triangle_geometry&>(domain));
+    internal::release(g.edge_inverse);  // the Jacobians are done
+    return internal::Field_problem<internal::Work_mesh>(internal::Triangle_domain<internal::Work_mesh>(std::move(g)),
+                                                        fine_metric, fine_guidance, internal::crease_cosine(np));
+  }();
+  const internal::Triangle_geometry& surface =
+      refined ? static_cast<const internal::Triangle_geometry&>(domain) : problem.domain;
+  internal::release(metric_of);
+  internal::release(guidance_of);
+  internal::release(domain.edge_inverse);  // the Jacobians are done
+  internal::release(fine.points);
+  internal::release(fine.triangles);
   report.field_vertices = problem.domain.number_of_vertices();
   std::vector<Eigen::Vector3d> cross;
   report.cross_field = internal::solve_cross_field(problem, field_options, cross);
@@ -179,7 +204,7 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   // vertices exactly there and keeps the relaxation from rounding them off.
   // Measured on the cube at 4000 quads (pose 0 Hausdorff / diagonal), radius
   // 0 -> 0.25 -> 0.6 of the edge: 1.08 -> 0.81 -> 0.52 % (QuadriFlow 0.79 %).
-  const internal::Sheet_projector<TriangleMesh> sheets(domain);
+  const internal::Sheet_projector sheets(surface);
   double feature_radius = 0.;
   auto feature_radius_of = [](const internal::Work_mesh& m) {
     double length = 0.;
@@ -191,7 +216,7 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     const internal::Sheet_location l = sheets.onto_feature(sheets.closest(p, face), feature_radius);
     face = l.face;
     on = l.point;
-    n = domain.frames[l.face].n;
+    n = surface.frames[l.face].n;
   };
   const internal::Quad_cleanup::Boundary_projection slide = [&](const Eigen::Vector3d& p, std::uint32_t& face,
                                                                 Eigen::Vector3d& on) {
@@ -223,7 +248,9 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     internal::cancel_residuals(problem.domain, lattice, integer);
     internal::remove_flips(problem.domain, lattice, integer);
     internal::count_lattice_defects(problem.domain, lattice, integer);
-    const std::vector<Eigen::Vector3d> q_even = internal::solve_positions_with_offsets(problem.domain, lattice, q);
+    std::vector<Eigen::Vector3d> q_even;
+    internal::with_threads(field_options.threads,
+                           [&] { q_even = internal::solve_positions_with_offsets(problem.domain, lattice, q); });
     Extraction_report extraction;
     internal::Work_mesh m = internal::Quad_extractor<decltype(problem.domain)>(problem.domain, lattice, q_even)
                                 .run(!quad_dominant, extraction);
@@ -255,13 +282,13 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
       report.cleanup = cleaned;
       if (store_fields) {
         Quadrangulation_fields& s = result.fields;
-        s.points = fine.points;
-        s.triangles = fine.triangles;
+        s.points = problem.domain.reference_points;
+        s.triangles = problem.domain.triangles;
         s.parent = fine.parent;
         s.cross = lattice.cross;
         s.lattice_point = q_even;
         s.cross_singular = lattice.cross_singular;
-        s.position_singular.assign(fine.triangles.size(), 0);
+        s.position_singular.assign(problem.domain.number_of_faces(), 0);
         for (std::size_t f : report.position_field.singular_faces) s.position_singular[f] = 1;
       }
     }
@@ -281,9 +308,9 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     Quad_cleanup_report relaxed;
     feature_radius = best_feature_radius;
     std::vector<internal::Quad_cleanup::Surface_point> reference_vertices;
-    for (std::size_t v = 0; v < domain.number_of_vertices(); ++v)
-      if (domain.vertex_face_offsets[v] < domain.vertex_face_offsets[v + 1])
-        reference_vertices.push_back({domain.reference_points[v], domain.vertex_faces[domain.vertex_face_offsets[v]]});
+    for (std::size_t v = 0; v < surface.number_of_vertices(); ++v)
+      if (surface.vertex_face_offsets[v] < surface.vertex_face_offsets[v + 1])
+        reference_vertices.push_back({surface.reference_points[v], surface.vertex_faces[surface.vertex_face_offsets[v]]});
     best = internal::Quad_cleanup(best, project)
                .capturing(std::move(reference_vertices), 0.5, field_options.threads)
                .sliding_on_boundary(slide)
@@ -296,7 +323,7 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   report.faces = best.number_of_faces();
   std::vector<std::pair<internal::Work_mesh::Vertex_index, typename boost::graph_traits<PolygonMesh>::vertex_descriptor>> copied;
   CGAL::copy_face_graph(best, quad_mesh, CGAL::parameters::vertex_to_vertex_output_iterator(std::back_inserter(copied)));
-  result.embedding = internal::embed_on_sheets(best, copied, quad_mesh, sheets);
+  result.embedding = internal::embed_on_sheets<TriangleMesh>(best, copied, quad_mesh, sheets, domain.faces);
   extraction_s += seconds(t0);
   report.seconds_fields = fields_s;
   report.seconds_extraction = extraction_s;

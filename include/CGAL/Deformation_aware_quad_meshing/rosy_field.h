@@ -257,6 +257,7 @@ Hierarchy_level finest_level(const Domain& d, FaceMetricMap face_metric, FaceGui
       }
     }
   set_adjacency(l, adj);
+  l.fine.reserve(nv);
   for (std::size_t v = 0; v < nv; ++v) {
     l.fine.push_back({std::int64_t(v), -1});
     for (Eigen::Vector3d& t : boundary_tangent[v]) {
@@ -283,7 +284,13 @@ struct Field_problem {
   template <typename VertexPointMap, typename FaceMetricMap, typename FaceGuidanceMap>
   Field_problem(const TriangleMesh& mesh, VertexPointMap vpm, FaceMetricMap face_metric_map,
                 FaceGuidanceMap face_guidance_map, double crease_cosine = -2.)
-      : domain(mesh, vpm) {
+      : Field_problem(Triangle_domain<TriangleMesh>(mesh, vpm), face_metric_map, face_guidance_map, crease_cosine) {}
+
+  /// On a domain already built (metric and guidance keyed by its face descriptors).
+  template <typename FaceMetricMap, typename FaceGuidanceMap>
+  Field_problem(Triangle_domain<TriangleMesh>&& d, FaceMetricMap face_metric_map, FaceGuidanceMap face_guidance_map,
+                double crease_cosine = -2.)
+      : domain(std::move(d)) {
     domain.crease_cosine = crease_cosine;
     std::vector<Boundary_tangents> finest_tangents;
     levels = build_hierarchy(finest_level(domain, face_metric_map, face_guidance_map, finest_tangents));

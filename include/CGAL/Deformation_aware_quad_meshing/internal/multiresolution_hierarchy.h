@@ -65,11 +65,17 @@ struct Hierarchy_level {
 
 /// Sorted, deduplicated adjacency lists into the level's CSR arrays.
 inline void set_adjacency(Hierarchy_level& l, std::vector<std::vector<std::uint32_t>>& adj) {
-  l.offsets.assign(1, 0);
-  l.neighbours.clear();
+  std::size_t total = 0;
   for (auto& a : adj) {
     std::sort(a.begin(), a.end());
     a.erase(std::unique(a.begin(), a.end()), a.end());
+    total += a.size();
+  }
+  l.offsets.assign(1, 0);
+  l.offsets.reserve(adj.size() + 1);
+  l.neighbours.clear();
+  l.neighbours.reserve(total);
+  for (const auto& a : adj) {
     l.neighbours.insert(l.neighbours.end(), a.begin(), a.end());
     l.offsets.push_back(l.neighbours.size());
   }
@@ -112,12 +118,28 @@ inline Hierarchy_level coarsen(const Hierarchy_level& f) {
       c.push_back({f.normal[i].dot(f.normal[j]) / ratio, i, j});
     }
   std::stable_sort(c.begin(), c.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+  // The merges first, so that the level's arrays are allocated once at their
+  // size (grown by doubling, the levels held a third more than they used).
   std::vector<std::int64_t> to_coarse(f.size(), -1);
   Hierarchy_level l;
-  auto add = [&](std::int64_t i, std::int64_t j) {
-    const std::uint32_t v = std::uint32_t(l.position.size());
+  auto merge = [&](std::int64_t i, std::int64_t j) {
+    to_coarse[std::size_t(i)] = std::int64_t(l.fine.size());
+    if (j >= 0) to_coarse[std::size_t(j)] = std::int64_t(l.fine.size());
     l.fine.push_back({i, j});
-    to_coarse[std::size_t(i)] = v;
+  };
+  for (const Candidate& e : c)
+    if (to_coarse[e.i] < 0 && to_coarse[e.j] < 0) merge(e.i, e.j);
+  for (std::uint32_t i = 0; i < f.size(); ++i)
+    if (to_coarse[i] < 0) merge(i, -1);
+  l.fine.shrink_to_fit();
+  const std::size_t coarse_size = l.fine.size();
+  l.position.reserve(coarse_size);
+  l.normal.reserve(coarse_size);
+  l.area.reserve(coarse_size);
+  l.metric.reserve(coarse_size);
+  l.guidance.reserve(coarse_size);
+  l.boundary.reserve(coarse_size);
+  for (const auto& [i, j] : l.fine) {
     if (j < 0) {
       l.position.push_back(f.position[i]);
       l.normal.push_back(f.normal[i]);
@@ -125,9 +147,8 @@ inline Hierarchy_level coarsen(const Hierarchy_level& f) {
       l.metric.push_back(f.metric[i]);
       l.guidance.push_back(f.guidance[i]);
       l.boundary.push_back(f.boundary[i]);
-      return;
+      continue;
     }
-    to_coarse[std::size_t(j)] = v;
     const double ai = f.area[i], aj = f.area[j], a = ai + aj;
     // A merged vertex with one boundary child sits on the boundary, where the
     // position field's boundary constraint applies at every level.
@@ -140,11 +161,7 @@ inline Hierarchy_level coarsen(const Hierarchy_level& f) {
     l.metric.push_back(0.5 * (transport_metric(f.metric[i], f.normal[i], n) + transport_metric(f.metric[j], f.normal[j], n)));
     l.guidance.push_back(merge_guidance({&f.guidance[i], &f.guidance[j]}, {ai / a, aj / a}, n));
     l.boundary.push_back(f.boundary[i] || f.boundary[j]);
-  };
-  for (const Candidate& e : c)
-    if (to_coarse[e.i] < 0 && to_coarse[e.j] < 0) add(e.i, e.j);
-  for (std::uint32_t i = 0; i < f.size(); ++i)
-    if (to_coarse[i] < 0) add(i, -1);
+  }
   // Coarse adjacency: images of fine edges, deduplicated, sorted.
   std::vector<std::vector<std::uint32_t>> adj(l.size());
   for (std::uint32_t i = 0; i < f.size(); ++i)

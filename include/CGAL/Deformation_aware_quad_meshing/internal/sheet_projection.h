@@ -88,10 +88,9 @@ inline Sheet_location closest_on_triangle(const Eigen::Vector3d& p, const Eigen:
 /// sheet and grows through shared vertices, over the faces that meet the ball
 /// around p through that face's nearest point: the nearest point of the
 /// connected piece of surface p lies over.
-template <typename TriangleMesh>
 class Sheet_projector {
 public:
-  explicit Sheet_projector(const Triangle_domain<TriangleMesh>& d) : m_d(d), m_mark(d.number_of_faces(), 0) {}
+  explicit Sheet_projector(const Triangle_geometry& d) : m_d(d), m_mark(d.number_of_faces(), 0) {}
 
   /// The nearest point to p on the sheet of face `start` (any face when
   /// `start` names none: then every face is tried).
@@ -172,7 +171,6 @@ public:
   /// by s over the ball stays near s^2/12 (below 0.2 up to s = 90 deg).
   static constexpr double sharp_feature_eigenvalue_ratio = 0.2;
 
-  const Triangle_domain<TriangleMesh>& domain() const { return m_d; }
 
 private:
   /// Visits (with p's nearest point on it) every face of the sheet of `start`
@@ -228,7 +226,7 @@ private:
     return l;
   }
 
-  const Triangle_domain<TriangleMesh>& m_d;
+  const Triangle_geometry& m_d;
   // Search state, reused across calls (one projector per thread).
   mutable std::vector<std::uint32_t> m_mark, m_queue;
   mutable std::uint32_t m_epoch = 0;

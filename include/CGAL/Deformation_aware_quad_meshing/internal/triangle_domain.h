@@ -37,20 +37,16 @@ inline Eigen::Vector3d to_eigen(const P& p) {
   return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
 }
 
-/// Reference-pose data of a triangle mesh in flat arrays: the inner loops of the
-/// metric stage run on this, the public API translates descriptors at the ends.
-template <typename TriangleMesh>
-struct Triangle_domain {
-  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
-  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
-
-  std::vector<vertex_descriptor> vertices;
-  std::vector<face_descriptor> faces;
+/// Reference-pose data of a triangle mesh in flat arrays, without its
+/// descriptors: the inner loops run on this. The fields' domain and the
+/// surface the quads are projected onto share one when the reference is not
+/// refined (at 844k triangles a second copy was 186 MB).
+struct Triangle_geometry {
   std::vector<std::array<std::uint32_t, 3>> triangles;
   std::vector<std::array<std::int64_t, 3>> face_neighbours;  // across edge k (opposite vertex k+2), -1 on boundary
   std::vector<Eigen::Vector3d> reference_points;
   std::vector<Tangent_frame> frames;      // reference face frames, e1 along edge ab
-  std::vector<Eigen::Matrix2d> edge_inverse;  // [b-a c-a]^{-1} in the face frame
+  std::vector<Eigen::Matrix2d> edge_inverse;  // [b-a c-a]^{-1} in the face frame (for the Jacobians only)
   std::vector<double> areas;
   std::vector<char> degenerate;           // reference face degenerate
   std::vector<char> orientable;           // its normal agrees with its vertex normals in pose 0 (flip test applies)
@@ -74,51 +70,26 @@ struct Triangle_domain {
   std::size_t number_of_degenerate = 0;
 
   std::size_t number_of_faces() const { return triangles.size(); }
-  std::size_t number_of_vertices() const { return vertices.size(); }
+  std::size_t number_of_vertices() const { return reference_points.size(); }
 
-  template <typename VertexPointMap>
-  Triangle_domain(const TriangleMesh& mesh, VertexPointMap vpm) {
-    auto vim = CGAL::get_initialized_vertex_index_map(mesh);
-    for (auto v : CGAL::vertices(mesh)) vertices.push_back(v);
-    std::vector<std::size_t> index_of(vertices.size());
-    reference_points.resize(vertices.size());
-    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
-    for (std::size_t i = 0; i < vertices.size(); ++i) {
-      reference_points[get(vim, vertices[i])] = to_eigen(get(vpm, vertices[i]));
-    }
-    for (const auto& p : reference_points) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
-    mesh_scale = vertices.empty() ? 1. : std::max((hi - lo).norm(), 1e-300);
-
-    auto fim = CGAL::get_initialized_face_index_map(mesh);
-    faces.resize(CGAL::num_faces(mesh));
-    triangles.resize(faces.size());
-    for (auto f : CGAL::faces(mesh)) {
-      const std::size_t fi = get(fim, f);
-      faces[fi] = f;
-      auto h = CGAL::halfedge(f, mesh);
-      if (CGAL::next(CGAL::next(CGAL::next(h, mesh), mesh), mesh) != h)
-        throw Input_error("face " + std::to_string(fi) + " is not a triangle: the metric stage needs a triangle mesh");
-      for (int k = 0; k < 3; ++k, h = CGAL::next(h, mesh))
-        triangles[fi][k] = std::uint32_t(get(vim, CGAL::source(h, mesh)));
-    }
-    face_neighbours.resize(faces.size());
-    for (auto f : CGAL::faces(mesh)) {
-      const std::size_t fi = get(fim, f);
-      auto h = CGAL::halfedge(f, mesh);
-      for (int k = 0; k < 3; ++k, h = CGAL::next(h, mesh)) {
-        auto g = CGAL::face(CGAL::opposite(h, mesh), mesh);
-        face_neighbours[fi][k] = g == boost::graph_traits<TriangleMesh>::null_face() ? -1 : std::int64_t(get(fim, g));
-      }
-    }
-    build_frames();
-    build_orientability();
-    vertex_face_offsets.assign(vertices.size() + 1, 0);
-    for (const auto& t : triangles) for (int k = 0; k < 3; ++k) ++vertex_face_offsets[t[k] + 1];
-    for (std::size_t v = 0; v < vertices.size(); ++v) vertex_face_offsets[v + 1] += vertex_face_offsets[v];
-    vertex_faces.resize(vertex_face_offsets.back());
-    std::vector<std::size_t> fill(vertex_face_offsets.begin(), vertex_face_offsets.end() - 1);
+  Triangle_geometry() = default;
+  /// From an oriented manifold triangle soup (a mesh's own triangles, or their
+  /// refinement): the neighbour across edge (a, b) is the face with edge (b, a).
+  Triangle_geometry(std::vector<Eigen::Vector3d> points, std::vector<std::array<std::uint32_t, 3>> soup)
+      : triangles(std::move(soup)), reference_points(std::move(points)) {
+    build_vertex_faces();
+    face_neighbours.assign(triangles.size(), {-1, -1, -1});
     for (std::size_t f = 0; f < triangles.size(); ++f)
-      for (int k = 0; k < 3; ++k) vertex_faces[fill[triangles[f][k]]++] = std::uint32_t(f);
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t a = triangles[f][k], b = triangles[f][(k + 1) % 3];
+        for (std::size_t i = vertex_face_offsets[b]; i < vertex_face_offsets[b + 1]; ++i) {
+          const std::uint32_t g = vertex_faces[i];
+          const auto& t = triangles[g];
+          const int j = t[0] == b ? 0 : t[1] == b ? 1 : 2;
+          if (g != f && t[(j + 1) % 3] == a) { face_neighbours[f][k] = g; break; }
+        }
+      }
+    build_geometry();
   }
 
   /// Triangle edge vectors (b - a, c - a) in the given positions.
@@ -129,7 +100,28 @@ struct Triangle_domain {
     w = p[t[2]] - p[t[0]];
   }
 
+protected:
+  /// Everything else from the triangles, their neighbours and the points.
+  void build_geometry() {
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+    for (const auto& p : reference_points) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+    mesh_scale = reference_points.empty() ? 1. : std::max((hi - lo).norm(), 1e-300);
+    build_frames();
+    build_orientability();
+    if (vertex_face_offsets.empty()) build_vertex_faces();
+  }
+
 private:
+  void build_vertex_faces() {
+    vertex_face_offsets.assign(reference_points.size() + 1, 0);
+    for (const auto& t : triangles) for (int k = 0; k < 3; ++k) ++vertex_face_offsets[t[k] + 1];
+    for (std::size_t v = 0; v < reference_points.size(); ++v) vertex_face_offsets[v + 1] += vertex_face_offsets[v];
+    vertex_faces.resize(vertex_face_offsets.back());
+    std::vector<std::size_t> fill(vertex_face_offsets.begin(), vertex_face_offsets.end() - 1);
+    for (std::size_t f = 0; f < triangles.size(); ++f)
+      for (int k = 0; k < 3; ++k) vertex_faces[fill[triangles[f][k]]++] = std::uint32_t(f);
+  }
+
   void build_frames() {
     const std::size_t nf = triangles.size();
     frames.resize(nf);
@@ -137,7 +129,7 @@ private:
     areas.resize(nf);
     degenerate.assign(nf, 0);
     unit_normals.assign(nf, Eigen::Vector3d::Zero());
-    vertex_normals.assign(vertices.size(), Eigen::Vector3d::Zero());
+    vertex_normals.assign(reference_points.size(), Eigen::Vector3d::Zero());
     for (std::size_t f = 0; f < nf; ++f) {
       Eigen::Vector3d u, w;
       edges(reference_points, f, u, w);
@@ -175,7 +167,7 @@ private:
   // incident unit normals at the face's vertices; faces that fail it already in
   // pose 0 (razor-thin features) are exempt.
   void build_orientability() {
-    std::vector<Eigen::Vector3d> mean(vertices.size(), Eigen::Vector3d::Zero());
+    std::vector<Eigen::Vector3d> mean(reference_points.size(), Eigen::Vector3d::Zero());
     for (std::size_t f = 0; f < triangles.size(); ++f)
       for (int k = 0; k < 3; ++k) mean[triangles[f][k]] += unit_normals[f];
     orientable.assign(triangles.size(), 0);
@@ -184,6 +176,55 @@ private:
       const Eigen::Vector3d s = mean[t[0]].normalized() + mean[t[1]].normalized() + mean[t[2]].normalized();
       orientable[f] = !degenerate[f] && unit_normals[f].dot(s) > 0.;
     }
+  }
+};
+
+/// `Triangle_geometry` with the mesh's descriptors, which the public API
+/// translates at the ends.
+template <typename TriangleMesh>
+struct Triangle_domain : Triangle_geometry {
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+
+  std::vector<vertex_descriptor> vertices;
+  std::vector<face_descriptor> faces;
+
+  template <typename VertexPointMap>
+  Triangle_domain(const TriangleMesh& mesh, VertexPointMap vpm) {
+    auto vim = CGAL::get_initialized_vertex_index_map(mesh);
+    for (auto v : CGAL::vertices(mesh)) vertices.push_back(v);
+    reference_points.resize(vertices.size());
+    for (std::size_t i = 0; i < vertices.size(); ++i) reference_points[get(vim, vertices[i])] = to_eigen(get(vpm, vertices[i]));
+    auto fim = CGAL::get_initialized_face_index_map(mesh);
+    faces.resize(CGAL::num_faces(mesh));
+    triangles.resize(faces.size());
+    for (auto f : CGAL::faces(mesh)) {
+      const std::size_t fi = get(fim, f);
+      faces[fi] = f;
+      auto h = CGAL::halfedge(f, mesh);
+      if (CGAL::next(CGAL::next(CGAL::next(h, mesh), mesh), mesh) != h)
+        throw Input_error("face " + std::to_string(fi) + " is not a triangle: the metric stage needs a triangle mesh");
+      for (int k = 0; k < 3; ++k, h = CGAL::next(h, mesh))
+        triangles[fi][k] = std::uint32_t(get(vim, CGAL::source(h, mesh)));
+    }
+    face_neighbours.resize(faces.size());
+    for (auto f : CGAL::faces(mesh)) {
+      const std::size_t fi = get(fim, f);
+      auto h = CGAL::halfedge(f, mesh);
+      for (int k = 0; k < 3; ++k, h = CGAL::next(h, mesh)) {
+        auto g = CGAL::face(CGAL::opposite(h, mesh), mesh);
+        face_neighbours[fi][k] = g == boost::graph_traits<TriangleMesh>::null_face() ? -1 : std::int64_t(get(fim, g));
+      }
+    }
+    build_geometry();
+  }
+
+  /// For index-based meshes (`Surface_mesh`): descriptor i is element i.
+  explicit Triangle_domain(Triangle_geometry&& g) : Triangle_geometry(std::move(g)) {
+    vertices.reserve(number_of_vertices());
+    for (std::size_t v = 0; v < number_of_vertices(); ++v) vertices.push_back(vertex_descriptor(v));
+    faces.reserve(number_of_faces());
+    for (std::size_t f = 0; f < number_of_faces(); ++f) faces.push_back(face_descriptor(f));
   }
 };
 
