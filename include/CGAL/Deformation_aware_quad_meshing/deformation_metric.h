@@ -67,51 +67,25 @@ std::size_t fill_missing_metrics(const Domain& d, std::vector<Eigen::Matrix3d>& 
   return filled;
 }
 
-} // namespace internal
-
-/// \ingroup PkgDAQMRef
-/// The deformation-aware metric and orientation guidance on the reference
-/// pose (sections 4 and 5): for every pose streamed from `poses` (a
-/// `PoseRange`), per-face Jacobians J_0i, the pose metric g_i of `metric` (a
-/// `PoseMetric`) pulled back as g_0i = J_0i^T g_i J_0i and fed to `combiner`
-/// (an `ExtremalCombiner`, which may ask for several passes), and the guidance
-/// d_i of `guidance` pulled back with J_0i^-1 and 4-RoSy averaged.
-///
-/// Outputs: `face_metric_map` (face -> `Eigen::Matrix3d`, the combined metric as
-/// a symmetric world tensor acting on tangent vectors of pose 0, zero along the
-/// normal) and `face_guidance_map` (face -> `Guidance_direction`).
-///
-/// A face that is degenerate or flipped in a pose contributes nothing for that
-/// pose (counted in the report); a face degenerate in pose 0 takes its
-/// neighbours' metric.
-///
-/// Named parameters: `vertex_point_map` (pose 0; default the mesh's points),
-/// `number_of_threads` (0 = all), `jet_fitting_rings` (2), `progress_callback`,
-/// `pullback_cache_bytes` (256 MiB: multi-pass combiners replay the pulled-back
-/// metrics of the first pass when faces x poses x 24 bytes fit, else re-stream),
-/// `guidance_salient_threshold` (0.5): a pose's guidance direction counts only
-/// where its saliency (the length `guidance` returns, in [0, 1)) exceeds it, and
-/// then with weight 1; the face weight is the length of the 4-RoSy mean over all
-/// poses, in [0, 1] (poses that disagree or are not salient lower it).
+/// `compute_deformation_metric()` on a domain already built (the whole
+/// pipeline shares its own: at 844k triangles a second one was 186 MB of the
+/// metric stage's peak).
 template <typename TriangleMesh, typename PoseRange, typename PoseMetric, typename Combiner, typename Guidance,
-          typename FaceMetricMap, typename FaceGuidanceMap,
-          typename NamedParameters = CGAL::parameters::Default_named_parameters>
-Deformation_metric_report compute_deformation_metric(const TriangleMesh& mesh, const PoseRange& poses,
-                                                     const PoseMetric& metric, Combiner& combiner,
-                                                     const Guidance& guidance, FaceMetricMap face_metric_map,
-                                                     FaceGuidanceMap face_guidance_map,
-                                                     const NamedParameters& np = CGAL::parameters::default_values()) {
+          typename FaceMetricMap, typename FaceGuidanceMap, typename NamedParameters>
+Deformation_metric_report compute_deformation_metric_on(const Triangle_domain<TriangleMesh>& domain,
+                                                        const PoseRange& poses, const PoseMetric& metric,
+                                                        Combiner& combiner, const Guidance& guidance,
+                                                        FaceMetricMap face_metric_map,
+                                                        FaceGuidanceMap face_guidance_map, const NamedParameters& np) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
-  auto vpm = internal::reference_point_map(mesh, np);
   const int threads = internal::choose(np, internal_np::number_of_threads_t{}, 0);
   const int rings = internal::choose(np, internal_np::jet_fitting_rings_t{}, 2);
   const Progress_callback progress = internal::choose(np, internal_np::progress_callback_t{}, Progress_callback());
   const double cache_bytes = internal::choose(np, internal_np::pullback_cache_bytes_t{}, double(256u << 20));
   const double salient = internal::choose(np, internal_np::guidance_salient_threshold_t{}, 0.5);
 
-  using Domain = internal::Triangle_domain<TriangleMesh>;
-  const Domain domain(mesh, vpm);
+  using Domain = Triangle_domain<TriangleMesh>;
   const std::size_t nf = domain.number_of_faces(), np_ = poses.number_of_poses();
   constexpr bool fast_metric = internal::is_scaled_identity_metric<PoseMetric>::value;
   constexpr bool no_guidance = internal::is_no_guidance<Guidance>::value;
@@ -234,6 +208,45 @@ Deformation_metric_report compute_deformation_metric(const TriangleMesh& mesh, c
   }
   report.seconds_total = std::chrono::duration<double>(Clock::now() - start).count();
   return report;
+}
+
+} // namespace internal
+
+/// \ingroup PkgDAQMRef
+/// The deformation-aware metric and orientation guidance on the reference
+/// pose (sections 4 and 5): for every pose streamed from `poses` (a
+/// `PoseRange`), per-face Jacobians J_0i, the pose metric g_i of `metric` (a
+/// `PoseMetric`) pulled back as g_0i = J_0i^T g_i J_0i and fed to `combiner`
+/// (an `ExtremalCombiner`, which may ask for several passes), and the guidance
+/// d_i of `guidance` pulled back with J_0i^-1 and 4-RoSy averaged.
+///
+/// Outputs: `face_metric_map` (face -> `Eigen::Matrix3d`, the combined metric as
+/// a symmetric world tensor acting on tangent vectors of pose 0, zero along the
+/// normal) and `face_guidance_map` (face -> `Guidance_direction`).
+///
+/// A face that is degenerate or flipped in a pose contributes nothing for that
+/// pose (counted in the report); a face degenerate in pose 0 takes its
+/// neighbours' metric.
+///
+/// Named parameters: `vertex_point_map` (pose 0; default the mesh's points),
+/// `number_of_threads` (0 = all), `jet_fitting_rings` (2), `progress_callback`,
+/// `pullback_cache_bytes` (256 MiB: multi-pass combiners replay the pulled-back
+/// metrics of the first pass when faces x poses x 24 bytes fit, else re-stream),
+/// `guidance_salient_threshold` (0.5): a pose's guidance direction counts only
+/// where its saliency (the length `guidance` returns, in [0, 1)) exceeds it, and
+/// then with weight 1; the face weight is the length of the 4-RoSy mean over all
+/// poses, in [0, 1] (poses that disagree or are not salient lower it).
+template <typename TriangleMesh, typename PoseRange, typename PoseMetric, typename Combiner, typename Guidance,
+          typename FaceMetricMap, typename FaceGuidanceMap,
+          typename NamedParameters = CGAL::parameters::Default_named_parameters>
+Deformation_metric_report compute_deformation_metric(const TriangleMesh& mesh, const PoseRange& poses,
+                                                     const PoseMetric& metric, Combiner& combiner,
+                                                     const Guidance& guidance, FaceMetricMap face_metric_map,
+                                                     FaceGuidanceMap face_guidance_map,
+                                                     const NamedParameters& np = CGAL::parameters::default_values()) {
+  const internal::Triangle_domain<TriangleMesh> domain(mesh, internal::reference_point_map(mesh, np));
+  return internal::compute_deformation_metric_on(domain, poses, metric, combiner, guidance, face_metric_map,
+                                                 face_guidance_map, np);
 }
 
 /// \ingroup PkgDAQMRef

@@ -136,9 +136,9 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   auto fim = CGAL::get_initialized_face_index_map(reference_mesh);
   std::vector<Eigen::Matrix3d> metric_of(domain.number_of_faces());
   std::vector<Guidance_direction> guidance_of(domain.number_of_faces());
-  report.metric = compute_deformation_metric(reference_mesh, poses, metric, combiner, guidance,
-                                             boost::make_iterator_property_map(metric_of.begin(), fim),
-                                             boost::make_iterator_property_map(guidance_of.begin(), fim), np);
+  report.metric = internal::compute_deformation_metric_on(domain, poses, metric, combiner, guidance,
+                                                          boost::make_iterator_property_map(metric_of.begin(), fim),
+                                                          boost::make_iterator_property_map(guidance_of.begin(), fim), np);
   report.seconds_metric = seconds(t0);
 
   // Fields on the (refined) reference.
@@ -251,6 +251,8 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     std::vector<Eigen::Vector3d> q_even;
     internal::with_threads(field_options.threads,
                            [&] { q_even = internal::solve_positions_with_offsets(problem.domain, lattice, q); });
+    lattice.release_flow_data();
+    internal::release(q);
     Extraction_report extraction;
     internal::Work_mesh m = internal::Quad_extractor<decltype(problem.domain)>(problem.domain, lattice, q_even)
                                 .run(!quad_dominant, extraction);

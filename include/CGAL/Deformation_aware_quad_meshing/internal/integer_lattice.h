@@ -100,6 +100,16 @@ struct Integer_lattice {
 
   std::vector<std::size_t> vertex_edge_offsets;  // CSR: edges whose first vertex is v
   std::vector<std::uint32_t> vertex_edges;
+
+  /// Frees what only the flow and the re-solve read (frames, offsets before
+  /// rounding, matchings, face slots): the extraction reads the offsets, the
+  /// features and edge_between(). At 844k triangles this is 95 MB of the peak.
+  void release_flow_data() {
+    std::vector<Lattice_frame>().swap(frames);
+    std::vector<Eigen::Vector2d>().swap(continuous);
+    std::vector<int>().swap(rotation);
+    std::vector<std::array<std::uint32_t, 3>>().swap(face_edges);
+  }
 };
 
 /// Rotation k (b's lattice coordinates -> a's = R^k) of the closest match of
