@@ -367,6 +367,21 @@ TEST(QuadMesh, AMouthShutInPoseZeroOpensWithoutQuadsAcrossIt) {
   EXPECT_LT(e.worst.hausdorff_relative, 2. * e.poses[0].hausdorff_relative);
 }
 
+namespace {
+
+// The fields' domain is built from triangles alone (the refined reference);
+// its adjacency must be the mesh's, across slits and touching sheets too.
+void expect_same_adjacency_from_triangles(const DAQM::internal::Triangle_domain<Mesh>& d) {
+  const DAQM::internal::Triangle_geometry from_triangles(d.reference_points, d.triangles);
+  EXPECT_EQ(from_triangles.face_neighbours, d.face_neighbours);
+  EXPECT_EQ(from_triangles.vertex_faces, d.vertex_faces);
+  EXPECT_EQ(from_triangles.degenerate, d.degenerate);
+  for (std::size_t f = 0; f < d.number_of_faces(); ++f)
+    EXPECT_LT((from_triangles.frames[f].n - d.frames[f].n).norm(), 1e-15) << "face " << f;
+}
+
+} // namespace
+
 TEST(QuadMesh, BoundaryProjectionKeepsToItsOwnLipOfAShutSlit) {
   // A 4 x 2 grid of unit squares, x in [-1, 3], y in [-1, 1], cut along y = 0
   // from x = 0 to x = 3: there the upper and the lower lip have their own
@@ -415,6 +430,7 @@ TEST(QuadMesh, BoundaryProjectionKeepsToItsOwnLipOfAShutSlit) {
   EXPECT_TRUE(on_upper_lip(past.face));
   // And never walks farther than asked: one edge from x in [2, 3].
   EXPECT_NEAR(sheets.closest_on_boundary(Eigen::Vector3d(0.5, 0.05, 0.), slit_face[{2, 0}], 1).point.x(), 1., 1e-12);
+  expect_same_adjacency_from_triangles(d);
 }
 
 TEST(QuadMesh, SheetProjectionStaysOnTheSheetItStartsOn) {
@@ -434,6 +450,7 @@ TEST(QuadMesh, SheetProjectionStaysOnTheSheetItStartsOn) {
   square(1., right_of_first);  // faces 4, 5: the first sheet continued
   const DAQM::internal::Triangle_domain<Mesh> d(m, m.points());
   const DAQM::internal::Sheet_projector sheets(d);
+  expect_same_adjacency_from_triangles(d);
   for (std::uint32_t start : {0u, 1u, 2u, 3u}) {
     const auto l = sheets.closest(Eigen::Vector3d(0.3, 0.6, 0.2), start);
     EXPECT_NEAR(l.distance, 0.2, 1e-12);
