@@ -9,6 +9,7 @@
 #include <limits>
 #include <numeric>
 #include <queue>
+#include <unordered_map>
 
 namespace CGAL {
 namespace Deformation_aware_quad_meshing {
@@ -89,9 +90,15 @@ void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrizati
   };
   constexpr std::uint32_t no_edge = std::uint32_t(-1);
   struct Step { std::uint32_t state; std::uint32_t edge; Eigen::Vector2i delta; };
-  std::vector<double> dist;
-  std::vector<Step> from;
-  std::vector<std::uint32_t> touched;
+  // The states one search reached, hashed: dense arrays over every face slot
+  // (four per face) were 81 MB at 844k triangles, for searches that reach few.
+  struct Visit { double dist; Step from; };
+  constexpr double unreached = std::numeric_limits<double>::infinity();
+  std::unordered_map<std::uint32_t, Visit> visits;
+  auto dist_of = [&](std::uint32_t s) {
+    const auto it = visits.find(s);
+    return it == visits.end() ? unreached : it->second.dist;
+  };
   using Item = std::pair<double, std::uint32_t>;
   // The unit a residual sends first: along x while it has an x part.
   auto leading_unit = [](const Eigen::Vector2i& w) {
@@ -111,7 +118,6 @@ void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrizati
     const int bound = int(4. * size) + 8;  // each move takes at least half a unit off; the bound only guards against a cycle
     for (int moves = 0; needs_move(source, size); ++moves) {
       if (moves > bound) { ++report.unresolved_units; break; }
-      if (dist.empty()) { dist.assign(4 * nf, std::numeric_limits<double>::infinity()); from.resize(4 * nf); }
       std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
       // A residual leaves in the direction of one of its units; a singular
       // point may leave in any direction that brings it nearer a corner.
@@ -121,9 +127,7 @@ void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrizati
       else
         starts.push_back(std::uint32_t(4 * source + unit_index(leading_unit(r[source]))));
       for (std::uint32_t st : starts) {
-        dist[st] = 0.;
-        from[st] = {st, no_edge, Eigen::Vector2i::Zero()};
-        touched.push_back(st);
+        visits[st] = {0., {st, no_edge, Eigen::Vector2i::Zero()}};
         heap.push({0., st});
       }
       std::int64_t goal = -1;        // state reached
@@ -133,7 +137,7 @@ void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrizati
       while (!heap.empty()) {
         const auto [c, s] = heap.top();
         heap.pop();
-        if (c > dist[s] || c >= goal_cost) { if (c >= goal_cost) break; continue; }
+        if (c > dist_of(s) || c >= goal_cost) { if (c >= goal_cost) break; continue; }
         if (++settled > max_settled) break;
         const std::size_t f = s / 4;
         const Eigen::Vector2i w = units[s % 4];
@@ -141,7 +145,7 @@ void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrizati
         if (!at_start) {
           bool absorbs = false;
           if (singular(f))
-            absorbs = offset_after(f, from[s].edge, from[s].delta) < singular_point_offset(d, L, f) - 1e-9;
+            absorbs = offset_after(f, visits.at(s).from.edge, visits.at(s).from.delta) < singular_point_offset(d, L, f) - 1e-9;
           else
             absorbs = L.cross_singular[f] || (r[f] + w).cwiseAbs().sum() < r[f].cwiseAbs().sum();
           if (absorbs) { goal = s; goal_cost = c; sink.edge = no_edge; break; }
@@ -168,18 +172,16 @@ void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrizati
           if (std::size_t(g) == source) continue;
           const Eigen::Vector2i w2 = L.slot_map(T, std::size_t(g), slot) * delta;  // added to g's sum
           const std::uint32_t s2 = std::uint32_t(4 * std::size_t(g) + unit_index(w2));
-          if (cost < dist[s2]) {
-            if (!std::isfinite(dist[s2])) touched.push_back(s2);
-            dist[s2] = cost;
-            from[s2] = {s, e, delta};
+          Visit& v2 = visits.try_emplace(s2, Visit{unreached, Step{}}).first->second;
+          if (cost < v2.dist) {
+            v2 = {cost, {s, e, delta}};
             heap.push({cost, s2});
           }
         }
       }
       if (goal < 0) {
         ++report.unresolved_units;
-        for (std::uint32_t s : touched) dist[s] = std::numeric_limits<double>::infinity();
-        touched.clear();
+        visits.clear();
         if (singular_source) break;
         r[source] -= leading_unit(r[source]);  // leave it: the extraction mends the face locally
         continue;
@@ -187,16 +189,16 @@ void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrizati
       // Apply the path: every crossed edge changes by its delta.
       std::vector<std::size_t> faces_on_path;
       if (sink.edge != no_edge) { L.offset[sink.edge] += sink.delta; ++report.edge_changes; }
-      for (std::uint32_t s = std::uint32_t(goal); from[s].edge != no_edge; s = from[s].state) {
-        L.offset[from[s].edge] += from[s].delta;
+      for (std::uint32_t s = std::uint32_t(goal); visits.at(s).from.edge != no_edge; s = visits.at(s).from.state) {
+        const Step& step = visits.at(s).from;
+        L.offset[step.edge] += step.delta;
         ++report.edge_changes;
         faces_on_path.push_back(s / 4);
       }
       faces_on_path.push_back(source);
       for (std::size_t f : faces_on_path) r[f] = L.cross_singular[f] ? Eigen::Vector2i::Zero() : L.residual(T, f);
       ++report.unit_moves;
-      for (std::uint32_t s : touched) dist[s] = std::numeric_limits<double>::infinity();
-      touched.clear();
+      visits.clear();
     }
   }
 }
