@@ -144,10 +144,12 @@ void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrizati
         const bool at_start = f == source;
         if (!at_start) {
           bool absorbs = false;
-          if (singular(f))
-            absorbs = offset_after(f, visits.at(s).from.edge, visits.at(s).from.delta) < singular_point_offset(d, L, f) - 1e-9;
-          else
+          if (singular(f)) {
+            const Step& came = visits.at(s).from;
+            absorbs = offset_after(f, came.edge, came.delta) < singular_point_offset(d, L, f) - 1e-9;
+          } else {
             absorbs = L.cross_singular[f] || (r[f] + w).cwiseAbs().sum() < r[f].cwiseAbs().sum();
+          }
           if (absorbs) { goal = s; goal_cost = c; sink.edge = no_edge; break; }
           if (singular(f)) {
             if (!singular_source && c + singular_penalty < goal_cost) { goal = s; goal_cost = c + singular_penalty; sink.edge = no_edge; }
@@ -189,11 +191,13 @@ void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrizati
       // Apply the path: every crossed edge changes by its delta.
       std::vector<std::size_t> faces_on_path;
       if (sink.edge != no_edge) { L.offset[sink.edge] += sink.delta; ++report.edge_changes; }
-      for (std::uint32_t s = std::uint32_t(goal); visits.at(s).from.edge != no_edge; s = visits.at(s).from.state) {
+      for (std::uint32_t s = std::uint32_t(goal);;) {
         const Step& step = visits.at(s).from;
+        if (step.edge == no_edge) break;
         L.offset[step.edge] += step.delta;
         ++report.edge_changes;
         faces_on_path.push_back(s / 4);
+        s = step.state;
       }
       faces_on_path.push_back(source);
       for (std::size_t f : faces_on_path) r[f] = L.cross_singular[f] ? Eigen::Vector2i::Zero() : L.residual(T, f);
@@ -361,6 +365,9 @@ std::vector<Eigen::Vector3d> solve_positions_with_offsets(const Domain& d, const
       out[v] = s;
     });
   };
+  auto precondition = [&](const std::vector<Eigen::Vector3d>& in, std::vector<Eigen::Vector3d>& out) {
+    for (std::size_t v = 0; v < nv; ++v) out[v] = in[v] / diagonal(v);
+  };
   auto dot = [&](const std::vector<Eigen::Vector3d>& u, const std::vector<Eigen::Vector3d>& w) {
     Column3 s = Column3::Zero();
     for (std::size_t v = 0; v < nv; ++v) s += u[v].array() * w[v].array();
@@ -374,7 +381,7 @@ std::vector<Eigen::Vector3d> solve_positions_with_offsets(const Domain& d, const
   for (int c = 0; c < 3; ++c)
     if (rhs_norm2[c] == 0.) for (auto& xv : x) xv[c] = 0.;
   Eigen::Array<bool, 3, 1> active = dot(r, r) >= threshold && rhs_norm2 > 0.;
-  for (std::size_t v = 0; v < nv; ++v) p[v] = (r[v].array() / diagonal(v)).matrix();
+  precondition(r, p);
   Column3 r_dot_z = dot(r, p);
   for (int i = 0; i < iterations && active.any(); ++i) {
     apply(p, Ap);
@@ -388,7 +395,7 @@ std::vector<Eigen::Vector3d> solve_positions_with_offsets(const Domain& d, const
     const Column3 r_norm2 = dot(r, r);
     for (int c = 0; c < 3; ++c) active[c] = active[c] && !(r_norm2[c] < threshold[c]);
     if (!active.any()) break;
-    for (std::size_t v = 0; v < nv; ++v) z[v] = (r[v].array() / diagonal(v)).matrix();
+    precondition(r, z);
     const Column3 next = dot(r, z);
     Column3 beta = Column3::Zero();
     for (int c = 0; c < 3; ++c) if (active[c]) beta[c] = next[c] / r_dot_z[c];

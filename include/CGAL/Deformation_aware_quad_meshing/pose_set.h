@@ -146,7 +146,6 @@ Polygon_soup<Point> read_soup(const std::string& file, const std::string& what) 
   return soup;
 }
 
-/// The reference Surface_mesh of a validated soup; vertex i is point i.
 /// Room for a triangle mesh of nv vertices and nf faces, edges counted as if
 /// closed plus a margin for boundaries: grown by doubling instead, the arrays
 /// of an 844k-triangle mesh held a third more than they used.
@@ -156,6 +155,7 @@ void reserve_for_triangles(CGAL::Surface_mesh<Point>& mesh, std::size_t nv, std:
   mesh.reserve(Size(nv), Size(3 * nf / 2 + nf / 32 + 16), Size(nf));
 }
 
+/// The reference Surface_mesh of a validated soup; vertex i is point i.
 template <typename Point>
 CGAL::Surface_mesh<Point> reference_mesh_from_soup(const Polygon_soup<Point>& ref, const std::string& where) {
   CGAL::Surface_mesh<Point> mesh;

@@ -77,7 +77,7 @@ struct Triangle_geometry {
   /// refinement): the neighbour across edge (a, b) is the face with edge (b, a).
   Triangle_geometry(std::vector<Eigen::Vector3d> points, std::vector<std::array<std::uint32_t, 3>> soup)
       : triangles(std::move(soup)), reference_points(std::move(points)) {
-    build_vertex_faces();
+    build_vertex_faces();  // the neighbour search below walks them
     face_neighbours.assign(triangles.size(), {-1, -1, -1});
     for (std::size_t f = 0; f < triangles.size(); ++f)
       for (int k = 0; k < 3; ++k) {
@@ -101,17 +101,15 @@ struct Triangle_geometry {
   }
 
 protected:
-  /// Everything else from the triangles, their neighbours and the points.
+  /// Scale, frames and orientability from the triangles and the points.
   void build_geometry() {
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
     for (const auto& p : reference_points) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
     mesh_scale = reference_points.empty() ? 1. : std::max((hi - lo).norm(), 1e-300);
     build_frames();
     build_orientability();
-    if (vertex_face_offsets.empty()) build_vertex_faces();
   }
 
-private:
   void build_vertex_faces() {
     vertex_face_offsets.assign(reference_points.size() + 1, 0);
     for (const auto& t : triangles) for (int k = 0; k < 3; ++k) ++vertex_face_offsets[t[k] + 1];
@@ -122,6 +120,7 @@ private:
       for (int k = 0; k < 3; ++k) vertex_faces[fill[triangles[f][k]]++] = std::uint32_t(f);
   }
 
+private:
   void build_frames() {
     const std::size_t nf = triangles.size();
     frames.resize(nf);
@@ -216,6 +215,7 @@ struct Triangle_domain : Triangle_geometry {
         face_neighbours[fi][k] = g == boost::graph_traits<TriangleMesh>::null_face() ? -1 : std::int64_t(get(fim, g));
       }
     }
+    build_vertex_faces();
     build_geometry();
   }
 
