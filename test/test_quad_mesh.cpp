@@ -357,13 +357,14 @@ TEST(QuadMesh, AMouthShutInPoseZeroOpensWithoutQuadsAcrossIt) {
     // Chords of the lips in the open pose at 1000-4000 quads: 0.14-0.47 %
     // of the diagonal (0.47 % at 4000) where a mouth corner's first edge was
     // up to 3.5 cells long, 0.10-0.20 % (0.11 %) with the boundary vertices
-    // slid to even the edges out.
-    EXPECT_LT(off, 0.002 * diag) << "pose " << i;
+    // slid to even the edges out, 0.07-0.17 % (0.091 %) slid to balance the
+    // chords' sagittas over the poses (Boundary_chords).
+    EXPECT_LT(off, 0.001 * diag) << "pose " << i;
     EXPECT_NEAR(total_length(quad_boundary), total_length(input_boundary), 0.05 * total_length(input_boundary)) << "pose " << i;
   }
   // Measured 1.0-4.0 x pose 0's Hausdorff distance at 1000-4000 quads (3.98
   // at 4000: the chords at the mouth's corners), 1.0-1.44 x (1.12) with the
-  // boundary slid.
+  // boundary slid, 1.0-1.13 x (1.00) with the chords balanced.
   EXPECT_LT(e.worst.hausdorff_relative, 2. * e.poses[0].hausdorff_relative);
 }
 
@@ -382,7 +383,7 @@ void expect_same_adjacency_from_triangles(const DAQM::internal::Triangle_domain<
 
 } // namespace
 
-TEST(QuadMesh, BoundaryProjectionKeepsToItsOwnLipOfAShutSlit) {
+TEST(QuadMesh, BoundaryPointsKeepToTheirOwnLipOfAShutSlit) {
   // A 4 x 2 grid of unit squares, x in [-1, 3], y in [-1, 1], cut along y = 0
   // from x = 0 to x = 3: there the upper and the lower lip have their own
   // vertices at the same points, and (0, 0) is a cusp of the boundary loop.
@@ -403,7 +404,7 @@ TEST(QuadMesh, BoundaryProjectionKeepsToItsOwnLipOfAShutSlit) {
       slit_face[{x, y}] = std::uint32_t(y < 0 ? f1 : f0);
     }
   const DAQM::internal::Triangle_domain<Mesh> d(m, m.points());
-  const DAQM::internal::Sheet_projector sheets(d);
+  const DAQM::internal::Boundary_chords chords(d, DAQM::internal::Boundary_chords::boundary_vertices(d), {});
   auto on_upper_lip = [&](std::uint32_t f) {
     for (int x = 0; x < 3; ++x)
       if (f == slit_face[{x, 0}] || f == slit_face[{x, 0}] + 1) return true;
@@ -414,23 +415,113 @@ TEST(QuadMesh, BoundaryProjectionKeepsToItsOwnLipOfAShutSlit) {
       if (f == slit_face[{x, -1}] || f + 1 == slit_face[{x, -1}]) return true;
     return false;
   };
+  // From a point located on a lip, along that lip.
+  auto along = [&](const Eigen::Vector3d& p, std::uint32_t face, int max_edges) {
+    DAQM::internal::Boundary_point from;
+    EXPECT_TRUE(chords.locate(p, face, from));
+    return chords.locate_along(p, from, max_edges);
+  };
   for (const double side : {0.05, -0.05}) {
     // From either lip, whichever side of the slit the point is on.
-    const auto up = sheets.closest_on_boundary(Eigen::Vector3d(0.5, side, 0.), slit_face[{1, 0}], 64);
-    EXPECT_NEAR(up.distance, 0.05, 1e-12);
+    const auto up = along(Eigen::Vector3d(0.5, side, 0.), slit_face[{1, 0}], 64);
     EXPECT_TRUE(on_upper_lip(up.face)) << "face " << up.face;
-    EXPECT_NEAR((up.point - Eigen::Vector3d(0.5, 0., 0.)).norm(), 0., 1e-12);
-    const auto down = sheets.closest_on_boundary(Eigen::Vector3d(0.5, side, 0.), slit_face[{1, -1}], 64);
-    EXPECT_NEAR(down.distance, 0.05, 1e-12);
+    EXPECT_NEAR((chords.point(up) - Eigen::Vector3d(0.5, 0., 0.)).norm(), 0., 1e-12);
+    const auto down = along(Eigen::Vector3d(0.5, side, 0.), slit_face[{1, -1}], 64);
     EXPECT_TRUE(on_lower_lip(down.face)) << "face " << down.face;
+    EXPECT_NEAR((chords.point(down) - Eigen::Vector3d(0.5, 0., 0.)).norm(), 0., 1e-12);
   }
   // The walk stops at the cusp: a point past it ends there, on the same lip.
-  const auto past = sheets.closest_on_boundary(Eigen::Vector3d(-0.5, 0.02, 0.), slit_face[{2, 0}], 64);
-  EXPECT_NEAR((past.point - Eigen::Vector3d(0., 0., 0.)).norm(), 0., 1e-12);
+  const auto past = along(Eigen::Vector3d(-0.5, 0.02, 0.), slit_face[{2, 0}], 64);
+  EXPECT_NEAR(chords.point(past).norm(), 0., 1e-12);
   EXPECT_TRUE(on_upper_lip(past.face));
   // And never walks farther than asked: one edge from x in [2, 3].
-  EXPECT_NEAR(sheets.closest_on_boundary(Eigen::Vector3d(0.5, 0.05, 0.), slit_face[{2, 0}], 1).point.x(), 1., 1e-12);
+  EXPECT_NEAR(chords.point(along(Eigen::Vector3d(0.5, 0.05, 0.), slit_face[{2, 0}], 1)).x(), 1., 1e-12);
+  // No chord across the cusp, from one lip to the other.
+  EXPECT_TRUE(std::isnan(chords.sagitta(along(Eigen::Vector3d(1.5, 0.05, 0.), slit_face[{1, 0}], 0),
+                                        along(Eigen::Vector3d(1.5, -0.05, 0.), slit_face[{1, -1}], 0))));
   expect_same_adjacency_from_triangles(d);
+}
+
+namespace {
+
+// Pose positions of the boundary vertices, as Boundary_chords takes them.
+std::vector<Eigen::Vector3d> boundary_positions(const std::vector<std::uint32_t>& vertices,
+                                                const std::vector<Eigen::Vector3d>& pose) {
+  std::vector<Eigen::Vector3d> p;
+  for (std::uint32_t v : vertices) p.push_back(pose[v]);
+  return p;
+}
+
+} // namespace
+
+TEST(QuadMesh, BoundaryChordSagittaOnACircleOfKnownRadius) {
+  // A disk of radius 1 (64 boundary vertices), and a pose scaled by 2: the
+  // chord over 8 edges has sagitta 2 (1 - cos(pi / 8)) there, more than in
+  // pose 0, and the point that balances two chords of a circle is halfway.
+  const int n = 64;
+  const double pi = 3.14159265358979323846;
+  Mesh m;
+  const Vertex centre = m.add_vertex(Point(0, 0, 0));
+  std::vector<Vertex> ring;
+  for (int i = 0; i < n; ++i) ring.push_back(m.add_vertex(Point(std::cos(2 * pi * i / n), std::sin(2 * pi * i / n), 0)));
+  for (int i = 0; i < n; ++i) m.add_face(centre, ring[i], ring[(i + 1) % n]);
+  const DAQM::internal::Triangle_domain<Mesh> d(m, m.points());
+  const auto vertices = DAQM::internal::Boundary_chords::boundary_vertices(d);
+  std::vector<Eigen::Vector3d> scaled = d.reference_points;
+  for (auto& p : scaled) p *= 2.;
+  const DAQM::internal::Boundary_chords chords(
+      d, vertices, {boundary_positions(vertices, d.reference_points), boundary_positions(vertices, scaled)});
+  DAQM::internal::Boundary_point start;
+  EXPECT_TRUE(chords.locate(Eigen::Vector3d(1., 0., 0.), 0, start));  // face 0 has the edge from angle 0
+  auto at_angle = [&](double a) { return chords.locate_along(Eigen::Vector3d(std::cos(a), std::sin(a), 0.), start); };
+  const DAQM::internal::Boundary_point a = at_angle(0.), b = at_angle(pi / 4.);
+  const double exact = 2. * (1. - std::cos(pi / 8.));
+  EXPECT_NEAR(chords.sagitta(a, b), exact, 0.05 * exact);
+  EXPECT_NEAR(chords.sagitta(b, a), chords.sagitta(a, b), 1e-15);
+  DAQM::internal::Boundary_point middle;
+  ASSERT_TRUE(chords.balance(a, b, middle));
+  const Eigen::Vector3d x = chords.point(middle);
+  EXPECT_NEAR(std::atan2(x.y(), x.x()), pi / 8., 1e-4);
+}
+
+TEST(QuadMesh, BoundaryChordsBalanceTowardWhereAPoseBendsTheBoundary) {
+  // A strip x in [0, 2], y in [0, 1]; pose 1 bends its lower boundary on
+  // x < 0.8 only (y = 0.1 sin^3(pi x / 0.8), no jump of curvature). Between
+  // x = 0.2 and x = 1.8, the point where the two chords stray equally is on
+  // the bent side; with pose 0 alone it is the middle.
+  Mesh m;
+  const int columns = 21;
+  std::vector<std::array<Vertex, 2>> v(columns);
+  for (int i = 0; i < columns; ++i)
+    for (int j = 0; j < 2; ++j) v[i][j] = m.add_vertex(Point(0.1 * i, j, 0));
+  for (int i = 0; i + 1 < columns; ++i) {
+    m.add_face(v[i][0], v[i + 1][0], v[i + 1][1]);
+    m.add_face(v[i][0], v[i + 1][1], v[i][1]);
+  }
+  const DAQM::internal::Triangle_domain<Mesh> d(m, m.points());
+  const auto vertices = DAQM::internal::Boundary_chords::boundary_vertices(d);
+  std::vector<Eigen::Vector3d> bent = d.reference_points;
+  for (auto& p : bent)
+    if (p.y() == 0. && p.x() < 0.8) p.y() = 0.1 * std::pow(std::sin(3.14159265358979323846 * p.x() / 0.8), 3);
+  const DAQM::internal::Boundary_chords both(d, vertices, {boundary_positions(vertices, d.reference_points), boundary_positions(vertices, bent)});
+  const DAQM::internal::Boundary_chords rest(d, vertices, {});
+  auto on_bottom = [&](const DAQM::internal::Boundary_chords& c, double x) {
+    DAQM::internal::Boundary_point b;
+    EXPECT_TRUE(c.locate(Eigen::Vector3d(x, 0., 0.), 2 * std::uint32_t(x / 0.1), b));
+    return c.locate_along(Eigen::Vector3d(x, 0., 0.), b);
+  };
+  DAQM::internal::Boundary_point balanced;
+  ASSERT_TRUE(both.balance(on_bottom(both, 0.2), on_bottom(both, 1.8), balanced));
+  const double x = both.point(balanced).x();
+  EXPECT_LT(x, 0.95);
+  // Equal with each chord's length term (its sagitta on a circle one diagonal in radius).
+  const double bend = 1. / (8. * d.mesh_scale);
+  const double left = both.sagitta(on_bottom(both, 0.2), balanced) + bend * (x - 0.2) * (x - 0.2);
+  const double right = both.sagitta(balanced, on_bottom(both, 1.8)) + bend * (1.8 - x) * (1.8 - x);
+  EXPECT_GT(left - bend * (x - 0.2) * (x - 0.2), 0.);
+  EXPECT_NEAR(left, right, 1e-4 * left);
+  ASSERT_TRUE(rest.balance(on_bottom(rest, 0.2), on_bottom(rest, 1.8), balanced));
+  EXPECT_NEAR(rest.point(balanced).x(), 1., 1e-5);
 }
 
 TEST(QuadMesh, SheetProjectionStaysOnTheSheetItStartsOn) {

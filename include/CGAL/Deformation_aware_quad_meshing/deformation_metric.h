@@ -9,6 +9,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -67,16 +68,21 @@ std::size_t fill_missing_metrics(const Domain& d, std::vector<Eigen::Matrix3d>& 
   return filled;
 }
 
+/// Sees each pose's points (indexed as the domain's vertices) once, as the
+/// metric stage loads it for the combiner.
+using Pose_observer = std::function<void(std::size_t pose, const std::vector<Eigen::Vector3d>& points)>;
+
 /// `compute_deformation_metric()` on a domain already built (the whole
 /// pipeline shares its own: at 844k triangles a second one was 186 MB of the
-/// metric stage's peak).
+/// metric stage's peak), showing `observe` the poses the combiner uses.
 template <typename TriangleMesh, typename PoseRange, typename PoseMetric, typename Combiner, typename Guidance,
           typename FaceMetricMap, typename FaceGuidanceMap, typename NamedParameters>
 Deformation_metric_report compute_deformation_metric_on(const Triangle_domain<TriangleMesh>& domain,
                                                         const PoseRange& poses, const PoseMetric& metric,
                                                         Combiner& combiner, const Guidance& guidance,
                                                         FaceMetricMap face_metric_map,
-                                                        FaceGuidanceMap face_guidance_map, const NamedParameters& np) {
+                                                        FaceGuidanceMap face_guidance_map, const NamedParameters& np,
+                                                        const Pose_observer& observe = Pose_observer()) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   const int threads = internal::choose(np, internal_np::number_of_threads_t{}, 0);
@@ -129,6 +135,7 @@ Deformation_metric_report compute_deformation_metric_on(const Triangle_domain<Tr
         continue;
       }
       poses.visit_pose(i, [&](const auto& pose_vpm) { pose.load(pose_vpm, threads); });
+      if (observe && combine && pass == 0) observe(i, pose.points());
       if (need_curvature) {
         const auto t0 = Clock::now();
         fitter->fit(pose.points(), pose.vertex_normals(), curvatures, threads);

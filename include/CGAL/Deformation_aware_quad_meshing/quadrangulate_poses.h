@@ -7,6 +7,7 @@
 #include <CGAL/Deformation_aware_quad_meshing/metric_policies.h>
 #include <CGAL/Deformation_aware_quad_meshing/pose_transfer.h>
 #include <CGAL/Deformation_aware_quad_meshing/quad_extraction.h>
+#include <CGAL/Deformation_aware_quad_meshing/internal/boundary_chords.h>
 #include <CGAL/Deformation_aware_quad_meshing/internal/quad_cleanup.h>
 #include <CGAL/Deformation_aware_quad_meshing/internal/reference_refinement.h>
 #include <CGAL/Deformation_aware_quad_meshing/internal/sheet_projection.h>
@@ -136,9 +137,17 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   auto fim = CGAL::get_initialized_face_index_map(reference_mesh);
   std::vector<Eigen::Matrix3d> metric_of(domain.number_of_faces());
   std::vector<Guidance_direction> guidance_of(domain.number_of_faces());
+  // The boundary in the poses combined, for the boundary chords below.
+  std::vector<std::uint32_t> boundary_vertices = internal::Boundary_chords::boundary_vertices(domain);
+  std::vector<std::vector<Eigen::Vector3d>> boundary_poses;
+  const internal::Pose_observer observe = [&](std::size_t, const std::vector<Eigen::Vector3d>& points) {
+    boundary_poses.emplace_back();
+    for (std::uint32_t v : boundary_vertices) boundary_poses.back().push_back(points[v]);
+  };
   report.metric = internal::compute_deformation_metric_on(domain, poses, metric, combiner, guidance,
                                                           boost::make_iterator_property_map(metric_of.begin(), fim),
-                                                          boost::make_iterator_property_map(guidance_of.begin(), fim), np);
+                                                          boost::make_iterator_property_map(guidance_of.begin(), fim), np,
+                                                          boundary_vertices.empty() ? internal::Pose_observer() : observe);
   report.seconds_metric = seconds(t0);
 
   // Fields on the (refined) reference.
@@ -218,12 +227,24 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     on = l.point;
     n = surface.frames[l.face].n;
   };
-  const internal::Quad_cleanup::Boundary_projection slide = [&](const Eigen::Vector3d& p, std::uint32_t& face,
-                                                                Eigen::Vector3d& on) {
-    const internal::Sheet_location l = sheets.closest_on_boundary(p, face, 64);
-    if (!std::isfinite(l.distance)) return false;
-    face = l.face;
-    on = l.point;
+  // A boundary vertex slides half way to where the chords to its two
+  // neighbours stray equally from the reference's boundary, in the worst of
+  // the poses combined (Boundary_chords): to the middle where no pose bends
+  // the boundary, toward the bend where one does. Measured on the mouth at
+  // 1000 / 2000 / 3000 / 4000 quads (boundary edge midpoints off the input's
+  // boundary in the open pose / diagonal): to the middle in pose 0, 0.20 /
+  // 0.10 / 0.12 / 0.11 %; balanced, 0.17 / 0.071 / 0.0999 / 0.091 %.
+  const internal::Boundary_chords chords(surface, std::move(boundary_vertices), std::move(boundary_poses));
+  const internal::Quad_cleanup::Boundary_slide slide = [&](const internal::Quad_cleanup::Surface_point& previous,
+                                                           const internal::Quad_cleanup::Surface_point& at,
+                                                           const internal::Quad_cleanup::Surface_point& next,
+                                                           internal::Quad_cleanup::Surface_point& to) {
+    internal::Boundary_point v, balanced, half;
+    if (!chords.locate(at.point, at.face, v) ||
+        !chords.balance(chords.locate_along(previous.point, v), chords.locate_along(next.point, v), balanced) ||
+        !chords.between(v, balanced, 0.5, half))
+      return false;
+    to = {chords.point(half), half.face};
     return true;
   };
 

@@ -67,23 +67,22 @@ public:
                                         Eigen::Vector3d& normal)>;
 
   Quad_cleanup(const Mesh& quads, Projection project) : m_input(quads), m_project(std::move(project)) {}
-  /// Nearest point to p on the reference's boundary line through a boundary
-  /// edge of `face`, followed along it (see
-  /// `Sheet_projector::closest_on_boundary`); `face` becomes the face of the
-  /// result. False if there is none.
-  using Boundary_projection = std::function<bool(const Eigen::Vector3d& p, std::uint32_t& face, Eigen::Vector3d& on_boundary)>;
-  /// The relaxation also slides boundary vertices along the boundary (see
-  /// `slide_boundary()`).
-  Quad_cleanup& sliding_on_boundary(Boundary_projection project) {
-    m_boundary_project = std::move(project);
-    return *this;
-  }
-
   /// A point of the reference surface and a face it lies on.
   struct Surface_point {
     Eigen::Vector3d point;
     std::uint32_t face;
   };
+  /// Where a boundary vertex at `at` goes in one step of the relaxation,
+  /// given its two neighbours along the quad boundary, all on the reference's
+  /// boundary (see `slide_boundary()`); false: it stays.
+  using Boundary_slide = std::function<bool(const Surface_point& previous, const Surface_point& at,
+                                            const Surface_point& next, Surface_point& to)>;
+  /// The relaxation also slides boundary vertices along the boundary.
+  Quad_cleanup& sliding_on_boundary(Boundary_slide slide) {
+    m_boundary_slide = std::move(slide);
+    return *this;
+  }
+
   /// `run()` ends by moving vertices onto those of `points` the quads miss by
   /// more than `min_distance` mean edges (see `capture()`).
   Quad_cleanup& capturing(std::vector<Surface_point> points, double min_distance, int threads) {
@@ -176,7 +175,7 @@ private:
   std::vector<std::vector<std::uint32_t>> m_faces_of;  // kept up to date by every change
   std::set<std::pair<std::uint32_t, std::uint32_t>> m_feature_edges;
   std::vector<Undo> m_log;
-  Boundary_projection m_boundary_project;
+  Boundary_slide m_boundary_slide;
   std::vector<Surface_point> m_capture;
   double m_capture_distance = 0.;
   int m_threads = 1;
@@ -693,18 +692,18 @@ private:
     return moved;
   }
 
-  /// Boundary vertices slid along the reference's boundary toward the middle
-  /// of their two boundary neighbours, in Jacobi steps as in `relax()`, so
-  /// that the boundary edges even out. Near a mouth corner the extraction
-  /// leaves one lip with a cell fewer than the other, its first edge up to 3.5
-  /// cells long, and in the open pose that edge cuts the corner off. Corners
+  /// Boundary vertices slid along the reference's boundary where
+  /// `m_boundary_slide` says, in Jacobi steps as in `relax()`, so that the
+  /// boundary edges even out. Near a mouth corner the extraction leaves one
+  /// lip with a cell fewer than the other, its first edge up to 3.5 cells
+  /// long, and in the open pose that edge cuts the corner off. Corners
   /// of the quad boundary (a turn of over 45 degrees in pose 0, see
   /// `is_line_corner`: a shut mouth's corners are cusps) and crease ends stay;
   /// a move is kept where no quad around the vertex gets a corner below 0.3
   /// (or worse than it had), and no vertex goes farther than 3 mean edges
   /// (1.5 stopped the vertex next to a 3.5-cell corner edge half way).
   std::size_t slide_boundary(int iterations) {
-    if (!m_boundary_project || iterations <= 0) return 0;
+    if (!m_boundary_slide || iterations <= 0) return 0;
     std::vector<std::array<std::uint32_t, 2>> along(m_point.size(), {none, none});  // previous, next
     std::vector<int> border_in(m_point.size(), 0);
     for (auto h : m_input.halfedges())
@@ -730,14 +729,14 @@ private:
       std::vector<std::uint32_t> next_face = m_surface_face;
       for (std::uint32_t v = 0; v < m_point.size(); ++v) {
         if (!slides[v]) continue;
-        const Eigen::Vector3d middle = 0.5 * (m_point[along[v][0]] + m_point[along[v][1]]);
-        Eigen::Vector3d p;
-        std::uint32_t on = m_surface_face[v];
-        if (!m_boundary_project(m_point[v] + 0.5 * (middle - m_point[v]), on, p) ||
-            (p - start[v]).norm() > 3. * m_mean_edge)
+        const auto [a, b] = along[v];
+        Surface_point to;
+        if (!m_boundary_slide({m_point[a], m_surface_face[a]}, {m_point[v], m_surface_face[v]},
+                              {m_point[b], m_surface_face[b]}, to) ||
+            (to.point - start[v]).norm() > 3. * m_mean_edge)
           continue;
-        next[v] = p;
-        next_face[v] = on;
+        next[v] = to.point;
+        next_face[v] = to.face;
       }
       for (std::uint32_t v = 0; v < m_point.size(); ++v) {
         if (next[v] == m_point[v] || !move_if_square(v, next[v], 0.3)) continue;

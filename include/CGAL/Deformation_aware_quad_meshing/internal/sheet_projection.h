@@ -4,7 +4,6 @@
 
 #include <CGAL/Deformation_aware_quad_meshing/internal/plane_quadric.h>
 #include <CGAL/Deformation_aware_quad_meshing/internal/triangle_domain.h>
-#include <CGAL/Deformation_aware_quad_meshing/rosy_field.h>
 
 #include <algorithm>
 #include <array>
@@ -130,42 +129,6 @@ public:
     return closest(x, at.face);
   }
 
-  /// The nearest point to p on the boundary line through the boundary edge of
-  /// face `start` nearest to p, followed along the boundary both ways over at
-  /// most `max_edges` edges and never past a corner of it (see
-  /// `is_line_corner`): a point slid along one lip of a shut mouth stays on
-  /// that lip, though the other lies at the same place in pose 0. None
-  /// (infinite distance) if `start` has no boundary edge.
-  Sheet_location closest_on_boundary(const Eigen::Vector3d& p, std::uint32_t start, int max_edges) const {
-    Sheet_location best;
-    if (start >= m_d.number_of_faces()) return best;
-    int first = -1;
-    for (int k = 0; k < 3; ++k)
-      if (m_d.face_neighbours[start][k] < 0)
-        if (const Sheet_location l = on_edge(p, start, k); first < 0 || l.distance < best.distance) {
-          best = l;
-          first = k;
-        }
-    if (first < 0) return best;
-    for (bool forward : {true, false}) {
-      std::uint32_t f = start;
-      int k = first;
-      for (int step = 0; step < max_edges; ++step) {
-        std::uint32_t g;
-        int j;
-        if (!next_on_boundary(f, k, forward, g, j)) break;
-        const Eigen::Vector3d shared = m_d.reference_points[forward ? m_d.triangles[f][(k + 1) % 3] : m_d.triangles[f][k]];
-        const Eigen::Vector3d before = m_d.reference_points[forward ? m_d.triangles[f][k] : m_d.triangles[f][(k + 1) % 3]];
-        const Eigen::Vector3d after = m_d.reference_points[forward ? m_d.triangles[g][(j + 1) % 3] : m_d.triangles[g][j]];
-        if (is_line_corner(before - shared, after - shared)) break;
-        f = g;
-        k = j;
-        if (const Sheet_location l = on_edge(p, f, k); l.distance < best.distance) best = l;
-      }
-    }
-    return best;
-  }
-
   /// Two planes at dihedral angle t with equal weights have eigenvalue ratio
   /// tan^2(t/2): 0.2 is t = 48 deg, while a smooth piece whose normals spread
   /// by s over the ball stays near s^2/12 (below 0.2 up to s = 90 deg).
@@ -195,28 +158,6 @@ private:
           visit(l);
         }
     }
-  }
-
-  /// The boundary edge after (or before) edge k of face f along its boundary
-  /// loop: the one leaving (entering) the vertex it enters (leaves).
-  bool next_on_boundary(std::uint32_t f, int k, bool forward, std::uint32_t& g, int& j) const {
-    const auto& t = m_d.triangles[f];
-    const std::uint32_t v = forward ? t[(k + 1) % 3] : t[k];
-    for (std::size_t i = m_d.vertex_face_offsets[v]; i < m_d.vertex_face_offsets[v + 1]; ++i) {
-      g = m_d.vertex_faces[i];
-      for (j = 0; j < 3; ++j)
-        if (m_d.face_neighbours[g][j] < 0 && m_d.triangles[g][forward ? j : (j + 1) % 3] == v && !(g == f && j == k))
-          return true;
-    }
-    return false;
-  }
-
-  /// p's nearest point on edge k of face f (from vertex k to vertex k + 1).
-  Sheet_location on_edge(const Eigen::Vector3d& p, std::uint32_t f, int k) const {
-    const auto& t = m_d.triangles[f];
-    Sheet_location l = closest_on_side(p, {m_d.reference_points[t[0]], m_d.reference_points[t[1]], m_d.reference_points[t[2]]}, k);
-    l.face = f;
-    return l;
   }
 
   Sheet_location on_face(const Eigen::Vector3d& p, std::uint32_t f) const {

@@ -92,6 +92,20 @@ struct Triangle_geometry {
     build_geometry();
   }
 
+  /// The boundary edge after (or before) boundary edge k of face f along its
+  /// loop: the one leaving (entering) the vertex it enters (leaves).
+  bool next_boundary_edge(std::uint32_t f, int k, bool forward, std::uint32_t& g, int& j) const {
+    const auto& t = triangles[f];
+    const std::uint32_t v = forward ? t[(k + 1) % 3] : t[k];
+    for (std::size_t i = vertex_face_offsets[v]; i < vertex_face_offsets[v + 1]; ++i) {
+      g = vertex_faces[i];
+      for (j = 0; j < 3; ++j)
+        if (face_neighbours[g][j] < 0 && triangles[g][forward ? j : (j + 1) % 3] == v && !(g == f && j == k))
+          return true;
+    }
+    return false;
+  }
+
   /// Triangle edge vectors (b - a, c - a) in the given positions.
   template <typename Positions>
   void edges(const Positions& p, std::size_t f, Eigen::Vector3d& u, Eigen::Vector3d& w) const {
