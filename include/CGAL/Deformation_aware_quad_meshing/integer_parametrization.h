@@ -353,7 +353,7 @@ std::vector<Eigen::Vector3d> solve_positions_with_offsets(const Domain& d, const
   for (std::size_t v = 0; v < nv; ++v) rhs[v] = anchor * q[v];
   for (std::size_t e = 0; e < L.edge_vertices.size(); ++e) {
     const std::uint32_t a = L.edge_vertices[e][0], b = L.edge_vertices[e][1];
-    const Eigen::Vector3d target = L.frames[a].basis * L.offset[e].cast<double>();
+    const Eigen::Vector3d target = L.basis[a] * L.offset[e].cast<double>();
     rhs[a] -= target;
     rhs[b] += target;
   }

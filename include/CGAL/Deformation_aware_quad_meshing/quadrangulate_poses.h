@@ -171,7 +171,7 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   // triangles they were 260 MB of the peak. Unrefined, the fields' domain
   // takes the reference's arrays, which the projections below then use.
   const bool refined = fine.passes > 0;
-  const internal::Field_problem<internal::Work_mesh> problem = [&] {
+  internal::Field_problem<internal::Work_mesh> problem = [&] {
     using Fine_face = internal::Work_mesh::Face_index;
     const auto fine_metric = boost::make_function_property_map<Fine_face>(
         [&](Fine_face f) { return metric_of[fine.parent[std::size_t(f)]]; });
@@ -187,19 +187,27 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     internal::Triangle_geometry g = refined ? internal::Triangle_geometry(std::move(fine.points), std::move(fine.triangles))
                                             : std::move(static_cast<internal::Triangle_geometry&>(domain));
     internal::release(g.edge_inverse);  // the Jacobians are done
-    return internal::Field_problem<internal::Work_mesh>(internal::Triangle_domain<internal::Work_mesh>(std::move(g)),
-                                                        fine_metric, fine_guidance, internal::crease_cosine(np));
+    internal::Triangle_domain<internal::Work_mesh> fine_domain(std::move(g));
+    fine_domain.crease_cosine = internal::crease_cosine(np);
+    std::vector<internal::Boundary_tangents> tangents;
+    internal::Hierarchy_level finest = internal::finest_level(fine_domain, fine_metric, fine_guidance, tangents);
+    // The face metrics are in the finest level now (at 844k triangles they
+    // were 88 MB of the peak while the coarser levels were built).
+    internal::release(metric_of);
+    internal::release(guidance_of);
+    internal::release(fine_domain.vertex_normals);  // copied into the finest level too
+    return internal::Field_problem<internal::Work_mesh>(std::move(fine_domain), std::move(finest), std::move(tangents));
   }();
   const internal::Triangle_geometry& surface =
       refined ? static_cast<const internal::Triangle_geometry&>(domain) : problem.domain;
-  internal::release(metric_of);
-  internal::release(guidance_of);
   internal::release(domain.edge_inverse);  // the Jacobians are done
+  internal::release(domain.vertex_normals);
   internal::release(fine.points);
   internal::release(fine.triangles);
   report.field_vertices = problem.domain.number_of_vertices();
   std::vector<Eigen::Vector3d> cross;
   report.cross_field = internal::solve_cross_field(problem, field_options, cross);
+  for (internal::Hierarchy_level& l : problem.levels) internal::release(l.guidance);  // only the cross field reads it
   note("cross field");
 
   // Every quad vertex knows the reference face it lies on, from the
@@ -269,10 +277,11 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     internal::cancel_residuals(problem.domain, lattice, integer);
     internal::remove_flips(problem.domain, lattice, integer);
     internal::count_lattice_defects(problem.domain, lattice, integer);
+    lattice.release_flow_data();
     std::vector<Eigen::Vector3d> q_even;
     internal::with_threads(field_options.threads,
                            [&] { q_even = internal::solve_positions_with_offsets(problem.domain, lattice, q); });
-    lattice.release_flow_data();
+    internal::release(lattice.basis);
     internal::release(q);
     Extraction_report extraction;
     internal::Work_mesh m = internal::Quad_extractor<decltype(problem.domain)>(problem.domain, lattice, q_even)

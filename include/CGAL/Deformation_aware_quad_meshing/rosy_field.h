@@ -293,7 +293,21 @@ struct Field_problem {
       : domain(std::move(d)) {
     domain.crease_cosine = crease_cosine;
     std::vector<Boundary_tangents> finest_tangents;
-    levels = build_hierarchy(finest_level(domain, face_metric_map, face_guidance_map, finest_tangents));
+    Hierarchy_level finest = finest_level(domain, face_metric_map, face_guidance_map, finest_tangents);
+    build_levels(std::move(finest), std::move(finest_tangents));
+  }
+
+  /// On a domain and its finest level already built (`finest_level()`, with
+  /// the domain's `crease_cosine` set), so that the caller can free the face
+  /// maps before the coarser levels are built.
+  Field_problem(Triangle_domain<TriangleMesh>&& d, Hierarchy_level finest, std::vector<Boundary_tangents> finest_tangents)
+      : domain(std::move(d)) {
+    build_levels(std::move(finest), std::move(finest_tangents));
+  }
+
+private:
+  void build_levels(Hierarchy_level finest, std::vector<Boundary_tangents> finest_tangents) {
+    levels = build_hierarchy(std::move(finest));
     // Boundary tangents of coarse levels: those of a fine vertex on the boundary.
     tangents.resize(levels.size());
     tangents[0] = std::move(finest_tangents);
@@ -309,6 +323,11 @@ struct Field_problem {
             }
           }
     }
+    // The solvers read tangents at boundary vertices only: on a closed mesh
+    // they were 40 MB of zeros at 844k triangles.
+    for (std::size_t k = 0; k < levels.size(); ++k)
+      if (std::none_of(levels[k].boundary.begin(), levels[k].boundary.end(), [](char b) { return b != 0; }))
+        std::vector<Boundary_tangents>().swap(tangents[k]);
   }
 };
 

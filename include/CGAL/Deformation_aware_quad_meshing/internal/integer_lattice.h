@@ -53,7 +53,7 @@ inline Eigen::Matrix2i quarter_rotation(int k) {
 /// `rotation[e]` k with (b's coordinates) -> (a's) = R^k.
 struct Integer_lattice {
   std::vector<Eigen::Vector3d> cross;        // combed, one g-unit vector per vertex
-  std::vector<Lattice_frame> frames;
+  std::vector<Eigen::Matrix<double, 3, 2>> basis;  // per vertex, the combed lattice's steps h o, h o_perp (world)
   std::vector<std::array<std::uint32_t, 2>> edge_vertices;
   std::vector<int> rotation;
   std::vector<Eigen::Vector2i> offset;
@@ -101,11 +101,10 @@ struct Integer_lattice {
   std::vector<std::size_t> vertex_edge_offsets;  // CSR: edges whose first vertex is v
   std::vector<std::uint32_t> vertex_edges;
 
-  /// Frees what only the flow and the re-solve read (frames, offsets before
-  /// rounding, matchings, face slots): the extraction reads the offsets, the
-  /// features and edge_between(). At 844k triangles this is 95 MB of the peak.
+  /// Frees what only the flow reads (offsets before rounding, matchings,
+  /// face slots): the re-solve reads the bases and the offsets, the
+  /// extraction the offsets, the features and edge_between().
   void release_flow_data() {
-    std::vector<Lattice_frame>().swap(frames);
     std::vector<Eigen::Vector2d>().swap(continuous);
     std::vector<int>().swap(rotation);
     std::vector<std::array<std::uint32_t, 3>>().swap(face_edges);
@@ -132,25 +131,30 @@ Integer_lattice build_integer_lattice(const Domain& d, const Hierarchy_level& fi
                                       const std::vector<Eigen::Vector3d>& q, double h, Integer_parametrization_report& report) {
   const std::size_t nv = d.number_of_vertices(), nf = d.number_of_faces();
   Integer_lattice L;
-  // Edges, sorted by (a, b): deterministic ids.
-  std::vector<std::array<std::uint32_t, 4>> half;  // a, b, face, slot
-  half.reserve(3 * nf);
-  for (std::size_t f = 0; f < nf; ++f)
-    for (int k = 0; k < 3; ++k) {
-      const auto key = std::minmax(d.triangles[f][k], d.triangles[f][(k + 1) % 3]);
-      half.push_back({key.first, key.second, std::uint32_t(f), std::uint32_t(k)});
+  // Edges, sorted by (a, b): deterministic ids. Temporaries here are freed
+  // as soon as they are used: at 844k triangles the sides (40 MB) and the
+  // adjacency lists (about 40 MB) were part of the pipeline's peak.
+  {
+    std::vector<std::array<std::uint32_t, 4>> half;  // a, b, face, slot
+    half.reserve(3 * nf);
+    for (std::size_t f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k) {
+        const auto key = std::minmax(d.triangles[f][k], d.triangles[f][(k + 1) % 3]);
+        half.push_back({key.first, key.second, std::uint32_t(f), std::uint32_t(k)});
+      }
+    std::sort(half.begin(), half.end());
+    auto starts_edge = [&](std::size_t i) { return i == 0 || half[i][0] != half[i - 1][0] || half[i][1] != half[i - 1][1]; };
+    std::size_t edges = 0;
+    for (std::size_t i = 0; i < half.size(); ++i) edges += starts_edge(i);
+    L.edge_vertices.reserve(edges);
+    L.feature.assign(edges, 0);
+    L.face_edges.assign(nf, {0u, 0u, 0u});
+    for (std::size_t i = 0; i < half.size(); ++i) {
+      if (starts_edge(i)) L.edge_vertices.push_back({half[i][0], half[i][1]});
+      const std::uint32_t e = std::uint32_t(L.edge_vertices.size() - 1);
+      L.face_edges[half[i][2]][half[i][3]] = e;
+      if (d.is_feature_edge(half[i][2], int(half[i][3]))) L.feature[e] = 1;
     }
-  std::sort(half.begin(), half.end());
-  L.face_edges.assign(nf, {0u, 0u, 0u});
-  L.feature.clear();
-  for (std::size_t i = 0; i < half.size(); ++i) {
-    if (i == 0 || half[i][0] != half[i - 1][0] || half[i][1] != half[i - 1][1]) {
-      L.edge_vertices.push_back({half[i][0], half[i][1]});
-      L.feature.push_back(0);
-    }
-    const std::uint32_t e = std::uint32_t(L.edge_vertices.size() - 1);
-    L.face_edges[half[i][2]][half[i][3]] = e;
-    if (d.is_feature_edge(half[i][2], int(half[i][3]))) L.feature[e] = 1;
   }
   const std::size_t ne = L.edge_vertices.size();
   L.vertex_edge_offsets.assign(nv + 1, 0);
@@ -164,29 +168,40 @@ Integer_lattice build_integer_lattice(const Domain& d, const Hierarchy_level& fi
 
   // Comb: breadth first over vertices, each new vertex takes the member of
   // its cross that matches its parent's, so tree edges get the identity.
-  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> adj(nv);  // neighbour, edge
-  for (std::uint32_t e = 0; e < ne; ++e) {
-    adj[L.edge_vertices[e][0]].push_back({L.edge_vertices[e][1], e});
-    adj[L.edge_vertices[e][1]].push_back({L.edge_vertices[e][0], e});
-  }
-  L.frames = lattice_frames(finest, cross, h);
-  std::vector<char> seen(nv, 0);
-  std::vector<std::uint32_t> queue;
-  for (std::uint32_t root = 0; root < nv; ++root) {
-    if (seen[root]) continue;
-    seen[root] = 1;
-    queue.assign(1, root);
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-      const std::uint32_t i = queue[head];
-      for (const auto& [j, e] : adj[i]) {
-        if (seen[j]) continue;
-        seen[j] = 1;
-        // R^k maps j's coordinates to i's; j's member c = -k makes it the identity.
-        const int k = lattice_matching(L.frames[i], L.frames[j]);
-        const Rosy_vertex rv = rosy_vertex(finest.normal[j], finest.metric[j]);
-        for (int c = 0; c < ((4 - k) % 4); ++c) cross[j] = quarter_turn(rv, cross[j]);
-        L.frames[j] = lattice_frame(finest, j, cross[j], h);
-        queue.push_back(j);
+  // Only the steps are kept per vertex, the frames are rebuilt from them
+  // when needed (all of them were 61 MB of the peak at 844k triangles).
+  L.basis.reserve(nv);
+  for (std::size_t v = 0; v < nv; ++v) L.basis.push_back(lattice_frame(finest, v, cross[v], h).basis);
+  auto frame = [&](std::uint32_t v) { return Lattice_frame(finest.position[v], finest.normal[v], L.basis[v]); };
+  {
+    // Both ends' edges, in edge order per vertex (as the lists they replace).
+    std::vector<std::uint32_t> offsets(nv + 1, 0), incident(2 * ne);
+    for (const auto& ev : L.edge_vertices) { ++offsets[ev[0] + 1]; ++offsets[ev[1] + 1]; }
+    for (std::size_t v = 0; v < nv; ++v) offsets[v + 1] += offsets[v];
+    {
+      std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
+      for (std::uint32_t e = 0; e < ne; ++e) { incident[fill[L.edge_vertices[e][0]]++] = e; incident[fill[L.edge_vertices[e][1]]++] = e; }
+    }
+    std::vector<char> seen(nv, 0);
+    std::vector<std::uint32_t> queue;
+    for (std::uint32_t root = 0; root < nv; ++root) {
+      if (seen[root]) continue;
+      seen[root] = 1;
+      queue.assign(1, root);
+      for (std::size_t head = 0; head < queue.size(); ++head) {
+        const std::uint32_t i = queue[head];
+        const Lattice_frame fi = frame(i);
+        for (std::uint32_t n = offsets[i]; n < offsets[i + 1]; ++n) {
+          const std::uint32_t e = incident[n], j = L.edge_vertices[e][0] == i ? L.edge_vertices[e][1] : L.edge_vertices[e][0];
+          if (seen[j]) continue;
+          seen[j] = 1;
+          // R^k maps j's coordinates to i's; j's member c = -k makes it the identity.
+          const int k = lattice_matching(fi, frame(j));
+          const Rosy_vertex rv = rosy_vertex(finest.normal[j], finest.metric[j]);
+          for (int c = 0; c < ((4 - k) % 4); ++c) cross[j] = quarter_turn(rv, cross[j]);
+          L.basis[j] = lattice_frame(finest, j, cross[j], h).basis;
+          queue.push_back(j);
+        }
       }
     }
   }
@@ -195,12 +210,15 @@ Integer_lattice build_integer_lattice(const Domain& d, const Hierarchy_level& fi
   L.rotation.resize(ne);
   L.offset.resize(ne);
   L.continuous.resize(ne);
-  for (std::uint32_t e = 0; e < ne; ++e) {
-    const std::uint32_t a = L.edge_vertices[e][0], b = L.edge_vertices[e][1];
-    L.rotation[e] = lattice_matching(L.frames[a], L.frames[b]);
-    if (L.rotation[e] != 0) ++report.combed_rotations;
-    L.continuous[e] = L.frames[a].coordinates(L.frames[a].project(q[b]) - q[a]);
-    L.offset[e] = Eigen::Vector2i(int(std::lround(L.continuous[e].x())), int(std::lround(L.continuous[e].y())));
+  for (std::uint32_t a = 0; a < nv; ++a) {
+    const Lattice_frame fa = frame(a);
+    for (std::size_t k = L.vertex_edge_offsets[a]; k < L.vertex_edge_offsets[a + 1]; ++k) {
+      const std::uint32_t e = L.vertex_edges[k], b = L.edge_vertices[e][1];
+      L.rotation[e] = lattice_matching(fa, frame(b));
+      if (L.rotation[e] != 0) ++report.combed_rotations;
+      L.continuous[e] = fa.coordinates(fa.project(q[b]) - q[a]);
+      L.offset[e] = Eigen::Vector2i(int(std::lround(L.continuous[e].x())), int(std::lround(L.continuous[e].y())));
+    }
   }
   L.cross_singular.assign(nf, 0);
   for (std::size_t f = 0; f < nf; ++f) {

@@ -16,8 +16,11 @@ struct Lattice_frame {
   Eigen::Matrix<double, 2, 3> inverse;    // lattice coordinates of a tangent vector
 
   Lattice_frame(const Eigen::Vector3d& p, const Eigen::Vector3d& n, const Eigen::Vector3d& o,
-                const Eigen::Vector3d& o_perp, double h) : origin(p), normal(n) {
-    basis << h * o, h * o_perp;
+                const Eigen::Vector3d& o_perp, double h)
+      : Lattice_frame(p, n, (Eigen::Matrix<double, 3, 2>() << h * o, h * o_perp).finished()) {}
+  /// From the steps alone (the integer step keeps only those per vertex).
+  Lattice_frame(const Eigen::Vector3d& p, const Eigen::Vector3d& n, const Eigen::Matrix<double, 3, 2>& steps)
+      : origin(p), normal(n), basis(steps) {
     const Tangent_frame f = vertex_tangent_frame(n);
     Eigen::Matrix2d local;
     local << f.local(Eigen::Vector3d(basis.col(0))), f.local(Eigen::Vector3d(basis.col(1)));
