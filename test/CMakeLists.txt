@@ -22,6 +22,24 @@ if(TARGET daqm)
   set_tests_properties(cli.missing_file_message PROPERTIES PASS_REGULAR_EXPRESSION "error: reference pose 0 .*no_such_pose.obj.*file not found")
   add_test(NAME cli.bad_option_fails COMMAND daqm metric ${arm} --combine nonsense)
   set_tests_properties(cli.bad_option_fails PROPERTIES WILL_FAIL TRUE FIXTURES_REQUIRED arm)
+  # Output paths are checked before any computation (no summary printed).
+  set(nowhere ${CMAKE_CURRENT_BINARY_DIR}/no_such_folder)
+  add_test(NAME cli.unwritable_out_fails COMMAND daqm remesh ${arm} --out ${nowhere}/quads.obj)
+  set_tests_properties(cli.unwritable_out_fails PROPERTIES WILL_FAIL TRUE FIXTURES_REQUIRED arm)
+  add_test(NAME cli.unwritable_out_message COMMAND daqm remesh ${arm} --out ${nowhere}/quads.obj --report ${CMAKE_CURRENT_BINARY_DIR}/unwritten.json)
+  set_tests_properties(cli.unwritable_out_message PROPERTIES FIXTURES_REQUIRED arm
+                       PASS_REGULAR_EXPRESSION "--out: cannot write .*no_such_folder/quads.obj: folder .*no_such_folder does not exist"
+                       FAIL_REGULAR_EXPRESSION "input poses")
+  add_test(NAME cli.unwritten_report_absent COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/unwritten.json)
+  set_tests_properties(cli.unwritten_report_absent PROPERTIES WILL_FAIL TRUE DEPENDS cli.unwritable_out_message)
+  add_test(NAME cli.unknown_mesh_format_message COMMAND daqm remesh ${arm} --out ${CMAKE_CURRENT_BINARY_DIR}/quads.stl)
+  set_tests_properties(cli.unknown_mesh_format_message PROPERTIES FIXTURES_REQUIRED arm
+                       PASS_REGULAR_EXPRESSION "quads.stl: the file name must end in .obj, .ply or .off"
+                       FAIL_REGULAR_EXPRESSION "input poses")
+  add_test(NAME cli.folder_under_a_file_message COMMAND daqm remesh ${arm} --poses-out ${arm}/0000.obj/poses)
+  set_tests_properties(cli.folder_under_a_file_message PROPERTIES FIXTURES_REQUIRED arm
+                       PASS_REGULAR_EXPRESSION "--poses-out: cannot write folder .*0000.obj/poses: .*0000.obj is not a folder"
+                       FAIL_REGULAR_EXPRESSION "input poses")
 endif()
 if(TARGET daqm)
   add_test(NAME cli.remesh COMMAND daqm remesh ${arm} --faces 800 --out ${CMAKE_CURRENT_BINARY_DIR}/arm_quads.obj

@@ -120,6 +120,61 @@ TEST(PoseInput, ErrorsNameTheFilePoseFaceOrVertex) {
   EXPECT_NE(e.find("contains no"), std::string::npos) << e;
 }
 
+TEST(PoseInput, ObjPosesAfterPoseZeroReadAsCgalReadsThem) {
+  // Later OBJ poses go through Obj_pose_reader: the same positions, to the
+  // bit, as CGAL's reader on every file of the shared sets (skipped without them).
+  std::size_t files = 0;
+  const std::string data = shared_data_dir();
+  for (const std::string& set : data.empty() ? std::vector<std::string>() : shared_sets_present(data)) {
+    const std::vector<std::string> names = DAQM::expand_pose_arguments({data + "/" + set});
+    const auto ref = DAQM::internal::read_soup<Point>(names[0], "reference");
+    for (std::size_t i = 1; i < names.size(); ++i) {
+      if (fs::path(names[i]).extension() != ".obj") continue;
+      const std::vector<Point> fast = DAQM::internal::read_pose_positions(names[i], ref, names[0], "pose");
+      const auto slow = DAQM::internal::read_soup<Point>(names[i], "pose");
+      ASSERT_EQ(fast.size(), slow.points.size()) << names[i];
+      for (std::size_t v = 0; v < fast.size(); ++v) ASSERT_EQ(fast[v], slow.points[v]) << names[i] << " vertex " << v;
+      ++files;
+    }
+  }
+  if (files == 0) GTEST_SKIP() << "no shared OBJ poses found";
+  // Forms the reader takes: CRLF, a '+', slashed corners, negative indices,
+  // comments and other records.
+  Temp_dir dir("obj_forms");
+  const std::string ref = dir.file("ref.obj", square);
+  const Poses p = DAQM::read_pose_set(
+      {ref, dir.file("forms.obj", "# pose\r\no arm\r\nv 0 0 0\r\nv +2 0 0\r\nvt 0 0\r\nvn 0 0 1\r\nv 2 1 0\r\nv 0 1e0 0\r\n"
+                                  "f 1/1/1 2/1/1 3/1/1\r\nf -4//1 -2//1 -1//1\r\n")});
+  EXPECT_EQ(p.positions(1)[1], Point(2, 0, 0));
+  EXPECT_EQ(p.positions(1)[3], Point(0, 1, 0));
+}
+
+TEST(PoseInput, ObjPoseErrorsNameTheLineAndTheFirstBadPose) {
+  Temp_dir dir("obj_errors");
+  const std::string ref = dir.file("ref.obj", square);
+  std::string e = error_of({ref, dir.file("short.obj", "v 0 0 0\nv 1 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 3 4\n")});
+  EXPECT_NE(e.find("pose 1 (" + (dir.path / "short.obj").string() + "): line 2: cannot read three vertex coordinates"), std::string::npos) << e;
+  e = error_of({ref, dir.file("quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n")});
+  EXPECT_NE(e.find("line 5: face 0 is (0 1 2 ...) but in the reference it is (0 1 2)"), std::string::npos) << e;
+  e = error_of({ref, dir.file("more.obj", std::string(square) + "f 1 2 4\n")});
+  EXPECT_NE(e.find("line 7: more faces than the reference (" + ref + ") has, 2"), std::string::npos) << e;
+  e = error_of({ref, dir.file("fewer.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\n")});
+  EXPECT_NE(e.find("1 faces, but the reference (" + ref + ") has 2"), std::string::npos) << e;
+  e = error_of({ref, dir.file("zero.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 0 2 3\nf 1 3 4\n")});
+  EXPECT_NE(e.find("line 5: face 0 has the vertex index 0"), std::string::npos) << e;
+  // Poses are read in parallel; of two bad ones, the first is reported, with any thread count.
+  const std::string good = dir.file("good.obj", square), bad2 = dir.file("bad2.obj", "v 0 0 0\n"),
+                    bad3 = dir.file("bad3.obj", "nonsense\n");
+  for (int threads : {1, 2}) {
+    try {
+      DAQM::read_pose_set({ref, good, bad2, bad3}, threads);
+      ADD_FAILURE() << "accepted bad poses";
+    } catch (const DAQM::Input_error& x) {
+      EXPECT_NE(std::string(x.what()).find("pose 2 (" + bad2 + ")"), std::string::npos) << x.what();
+    }
+  }
+}
+
 TEST(PoseInput, DegenerateReferenceFaceTakesItsNeighboursMetric) {
   Mesh mesh = make_plane(4);
   Poses poses(mesh);

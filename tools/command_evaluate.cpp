@@ -1,5 +1,6 @@
 // daqm evaluate: how well a quad mesh on pose 0 (made by daqm or any other tool) does in every pose.
 #include "commands.h"
+#include "output_paths.h"
 #include "evaluation_report.h"
 
 #include <CGAL/Deformation_aware_quad_meshing/field_io.h>
@@ -37,7 +38,7 @@ Mesh read_quad_mesh(const std::string& file) {
 }
 
 void run_evaluate(const Evaluate_options& o) {
-  const DAQM::Pose_set<> poses = DAQM::read_pose_set(o.poses);
+  const DAQM::Pose_set<> poses = DAQM::read_pose_set(o.poses, o.threads);
   const Mesh quad = read_quad_mesh(o.quad);
   Progress_line progress(!o.quiet);
   const DAQM::Quad_mesh_evaluation e = DAQM::evaluate_quad_mesh(
@@ -87,9 +88,9 @@ void add_evaluate_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("evaluate", "Distances and quad shape of a quad mesh on pose 0, deformed into every pose");
   cmd->add_option("--quad", o->quad, "Quad (or any polygon) mesh lying on pose 0; vertices are located by closest point")->required();
   cmd->add_option("poses", o->poses, "Pose files (pose 0 first), a folder of them, or a .txt list")->required();
-  cmd->add_option("--report", o->report, "JSON report");
-  cmd->add_option("--csv", o->csv, "CSV, one row per pose");
-  cmd->add_option("--colors", o->colors, "Folder for every input pose as PLY with its per-vertex distance to the quad mesh");
+  cmd->add_option("--report", o->report, "JSON report")->check(writable_file());
+  cmd->add_option("--csv", o->csv, "CSV, one row per pose")->check(writable_file());
+  cmd->add_option("--colors", o->colors, "Folder for every input pose as PLY with its per-vertex distance to the quad mesh")->check(writable_folder());
   cmd->add_option("--max-distance", o->max_distance, "Largest accepted distance of a quad vertex from pose 0, relative to its bounding-box diagonal")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
   cmd->add_option("--error-bound", o->error_bound, "Error bound of the Hausdorff distances, relative to the bounding-box diagonal")

@@ -1,6 +1,7 @@
 // daqm fields: the refined reference and the fields `daqm remesh` extracts its
 // quad mesh from (the same pipeline call), for inspection.
 #include "commands.h"
+#include "output_paths.h"
 #include "pipeline.h"
 
 #include <CGAL/Surface_mesh/IO/PLY.h>
@@ -50,7 +51,7 @@ void write_fields_ply(const std::string& file, const DAQM::Quadrangulation_field
 }
 
 void run_fields(const Fields_options& o) {
-  const DAQM::Pose_set<> poses = DAQM::read_pose_set(o.poses);
+  const DAQM::Pose_set<> poses = DAQM::read_pose_set(o.poses, o.threads);
   Progress_line progress(!o.quiet);
   Mesh quad;
   const auto result = run_pipeline(o, poses.reference_mesh(), poses, quad, false, true, progress);
@@ -88,8 +89,8 @@ void add_fields_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("fields", "The refined reference and the fields daqm remesh extracts from (per-vertex "
                                            "PLY properties) and their singularities");
   add_pipeline_options(cmd, *o);
-  cmd->add_option("--out", o->out, "PLY: vertex cross_x/y/z and lattice_x/y/z, face cross_singular, position_singular, input_face");
-  cmd->add_option("--report", o->report, "JSON with the singularity lists and energies");
+  cmd->add_option("--out", o->out, "PLY: vertex cross_x/y/z and lattice_x/y/z, face cross_singular, position_singular, input_face")->check(writable_file());
+  cmd->add_option("--report", o->report, "JSON with the singularity lists and energies")->check(writable_file());
   cmd->callback([o] { run_fields(*o); });
 }
 

@@ -1,5 +1,6 @@
 // daqm metric: poses in, combined metric and guidance field out (FIELDS.ply).
 #include "commands.h"
+#include "output_paths.h"
 
 #include <CGAL/Deformation_aware_quad_meshing/deformation_metric.h>
 #include <CGAL/Deformation_aware_quad_meshing/field_io.h>
@@ -128,7 +129,7 @@ void run_metric(const Metric_options& o) {
     DAQM::Pose_file_sequence<> poses(o.poses);
     run_metric(o, poses, t0);
   } else {
-    DAQM::Pose_set<> poses = DAQM::read_pose_set(o.poses);
+    DAQM::Pose_set<> poses = DAQM::read_pose_set(o.poses, o.threads);
     run_metric(o, poses, t0);
   }
 }
@@ -148,8 +149,8 @@ void add_metric_command(CLI::App& app) {
   cmd->add_option("--uniform-scale", o->uniform_scale, "s of the uniform metric s*I")->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--blend", o->blend, "Weight of the maximum in the blend combiner")->capture_default_str()->check(CLI::Range(0., 1.));
   cmd->add_option("--salient-threshold", o->salient, "Saliency (curvature or stretch anisotropy, 0..1) above which guidance counts")->capture_default_str();
-  cmd->add_option("--out", o->out, "Field file (PLY) with per-face g_xx..g_zz and d_x d_y d_z d_w");
-  cmd->add_option("--report", o->report, "JSON report");
+  cmd->add_option("--out", o->out, "Field file (PLY) with per-face g_xx..g_zz and d_x d_y d_z d_w")->check(writable_file());
+  cmd->add_option("--report", o->report, "JSON report")->check(writable_file());
   cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")->capture_default_str()->check(CLI::NonNegativeNumber);
   cmd->add_flag("--quiet", o->quiet, "No progress line");
   cmd->add_flag("--stream", o->stream, "Read each pose from its file when needed instead of loading all (for long animations)");

@@ -1,6 +1,7 @@
 // daqm remesh: poses in, one quad mesh with static connectivity out, in every pose.
 #include "commands.h"
 #include "evaluation_report.h"
+#include "output_paths.h"
 #include "pipeline.h"
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -32,7 +33,7 @@ void write_mesh(const std::string& file, const Mesh& m) {
 
 void run_remesh(const Remesh_options& o) {
   const auto t0 = Clock::now();
-  const DAQM::Pose_set<> poses = DAQM::read_pose_set(o.poses);
+  const DAQM::Pose_set<> poses = DAQM::read_pose_set(o.poses, o.threads);
   const double load_s = std::chrono::duration<double>(Clock::now() - t0).count();
   const Mesh& ref = poses.reference_mesh();
 
@@ -128,9 +129,9 @@ void add_remesh_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("remesh", "One quad mesh with static connectivity for every pose (the whole pipeline)");
   add_pipeline_options(cmd, *o);
   cmd->add_flag("--quad-dominant", o->quad_dominant, "Keep the triangles left by the extraction (no local mending into quads)");
-  cmd->add_option("--out", o->out, "Quad mesh on pose 0 (OBJ, PLY, OFF)");
-  cmd->add_option("--poses-out", o->poses_out, "Folder for the quad mesh in every pose (0000.obj, ...)");
-  cmd->add_option("--report", o->report, "JSON report");
+  cmd->add_option("--out", o->out, "Quad mesh on pose 0 (OBJ, PLY, OFF)")->check(writable_file({".obj", ".ply", ".off"}));
+  cmd->add_option("--poses-out", o->poses_out, "Folder for the quad mesh in every pose (0000.obj, ...)")->check(writable_folder());
+  cmd->add_option("--report", o->report, "JSON report")->check(writable_file());
   cmd->add_flag("--evaluate", o->evaluate, "Evaluate the quad mesh in every pose (as daqm evaluate) and add it to the report");
   cmd->callback([o] { run_remesh(*o); });
 }

@@ -1,5 +1,6 @@
 // daqm: deformation-aware quad meshing from the command line.
 #include "commands.h"
+#include "output_paths.h"
 
 #include <CGAL/Deformation_aware_quad_meshing/example_poses.h>
 #include <CGAL/Deformation_aware_quad_meshing/field_io.h>
@@ -19,7 +20,7 @@ void add_example_poses_command(CLI::App& app) {
   auto bend = std::make_shared<double>(DAQM::Arm_example().max_bend_degrees);
   auto shape = std::make_shared<std::string>("arm");
   cmd->add_option("--shape", *shape, "Which example")->capture_default_str()->check(CLI::IsMember({"arm", "mouth"}));
-  cmd->add_option("--out", *out, "Output folder (files 0000.obj, 0001.obj, ...)")->required();
+  cmd->add_option("--out", *out, "Output folder (files 0000.obj, 0001.obj, ...)")->required()->check(writable_folder());
   cmd->add_option("--poses", *poses, "Number of poses, including the straight reference")->capture_default_str()->check(CLI::Range(1, 10000));
   cmd->add_option("--bend", *bend, "Elbow angle of the last pose, degrees (arm)")->capture_default_str()->check(CLI::Range(0., 170.));
   cmd->callback([=] {

@@ -5,10 +5,14 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/Deformation_aware_quad_meshing/input_error.h>
+#include <CGAL/Deformation_aware_quad_meshing/internal/obj_pose_reader.h>
+#include <CGAL/Deformation_aware_quad_meshing/internal/parallel.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -18,11 +22,6 @@
 
 namespace CGAL {
 namespace Deformation_aware_quad_meshing {
-
-/// Thrown for every input problem; the message names the file, pose, face or vertex.
-struct Input_error : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 namespace internal {
 /// Index of the first point with a non-finite coordinate, or points.size().
@@ -196,6 +195,27 @@ void check_same_connectivity(const Polygon_soup<Point>& ref, const std::string& 
     }
 }
 
+/// The positions of pose `i` >= 1 from `file`, checked against the
+/// reference's connectivity (see `check_same_connectivity`); OBJ files go
+/// through the faster `Obj_pose_reader`.
+template <typename Point>
+std::vector<Point> read_pose_positions(const std::string& file, const Polygon_soup<Point>& ref, const std::string& ref_file,
+                                       const std::string& what) {
+  std::string e = std::filesystem::path(file).extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  if (e != ".obj") {
+    Polygon_soup<Point> soup = read_soup<Point>(file, what);
+    check_same_connectivity(ref, ref_file, soup, what + " (" + file + ")");
+    return std::move(soup.points);
+  }
+  if (!std::filesystem::exists(file)) throw Input_error(what + " (" + file + "): file not found");
+  std::vector<Point> points;
+  Obj_pose_reader::read(file, ref.points.size(), ref.faces.size(),
+                        [&](std::size_t f) -> const std::vector<std::size_t>& { return ref.faces[f]; },
+                        what + " (" + file + ")", ref_file, points);
+  return points;
+}
+
 inline bool has_mesh_extension(const std::filesystem::path& p) {
   std::string e = p.extension().string();
   std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
@@ -244,18 +264,33 @@ inline std::vector<std::string> expand_pose_arguments(const std::vector<std::str
 /// Reads pose files (pose 0 first) into a `Pose_set` and validates them:
 /// readable, triangles only, finite coordinates, same vertex count and the
 /// identical face list in every pose, and a manifold reference. Throws
-/// `Input_error` naming the file, pose, face or vertex otherwise.
+/// `Input_error` naming the file, pose, face or vertex otherwise (of several
+/// bad poses, the first). The poses after pose 0 are read on `threads`
+/// worker threads (0: all cores); OBJ poses by a reader that takes only their
+/// positions and compares their face lines with the reference's as it goes.
 template <typename Point = CGAL::Epick::Point_3>
-Pose_set<Point> read_pose_set(const std::vector<std::string>& pose_arguments) {
+Pose_set<Point> read_pose_set(const std::vector<std::string>& pose_arguments, int threads = 0) {
   const std::vector<std::string> files = expand_pose_arguments(pose_arguments);
   auto what = [&](std::size_t i) { return std::string(i == 0 ? "reference pose 0" : "pose " + std::to_string(i)); };
   internal::Polygon_soup<Point> ref = internal::read_soup<Point>(files[0], what(0));
   Pose_set<Point> set(internal::reference_mesh_from_soup(ref, what(0) + " (" + files[0] + ")"), files[0]);
-  for (std::size_t i = 1; i < files.size(); ++i) {
-    internal::Polygon_soup<Point> soup = internal::read_soup<Point>(files[i], what(i));
-    internal::check_same_connectivity(ref, files[0], soup, what(i) + " (" + files[i] + ")");
-    set.add_pose(std::move(soup.points), files[i]);
-  }
+  // The later poses in parallel, each into its own slot; the error reported
+  // is that of the first bad pose, whatever the thread count.
+  std::vector<std::vector<Point>> positions(files.size());
+  std::vector<std::exception_ptr> errors(files.size());
+  internal::with_threads(threads, [&] {
+    internal::parallel_for_each_index(files.size(), threads, [&](std::size_t i) {
+      if (i == 0) return;
+      try {
+        positions[i] = internal::read_pose_positions(files[i], ref, files[0], what(i));
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }, 1);
+  });
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+  for (std::size_t i = 1; i < files.size(); ++i) set.add_pose(std::move(positions[i]), files[i]);
   return set;
 }
 
@@ -283,10 +318,7 @@ public:
   template <typename F>
   void visit_pose(std::size_t i, F&& f) const {
     if (i == 0) return f(m_reference.pose_point_map(0));
-    const std::string what = "pose " + std::to_string(i);
-    internal::Polygon_soup<Point> soup = internal::read_soup<Point>(m_files[i], what);
-    internal::check_same_connectivity(m_reference_soup, m_files[0], soup, what + " (" + m_files[i] + ")");
-    m_buffer = std::move(soup.points);
+    m_buffer = internal::read_pose_positions(m_files[i], m_reference_soup, m_files[0], "pose " + std::to_string(i));
     f(Pose_point_map{&m_buffer});
   }
 
