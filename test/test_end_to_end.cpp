@@ -1,6 +1,8 @@
 // End to end on the shared pose sets (skipped when ../shared/data is absent).
 #include "test_meshes.h"
 
+#include <cfenv>
+
 using namespace daqm_test;
 
 namespace {
@@ -75,6 +77,55 @@ TEST_P(Shared_sets, ExtremalMetricsDominateEveryPose) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Data, Shared_sets, ::testing::Values("cube", "cylinder"));
+
+namespace {
+
+class Trapped_sets : public ::testing::TestWithParam<std::string> {};
+
+#if defined(__GLIBC__)
+/// Division by zero and invalid operations trap while it lives.
+struct Floating_point_traps {
+  const int before = fegetexcept();
+  Floating_point_traps() {
+    feclearexcept(FE_ALL_EXCEPT);
+    feenableexcept(FE_DIVBYZERO | FE_INVALID);
+  }
+  ~Floating_point_traps() {
+    fedisableexcept(FE_ALL_EXCEPT);
+    feenableexcept(before);
+  }
+};
+#endif
+
+} // namespace
+
+TEST_P(Trapped_sets, WholePipelineDividesByZeroAndMakesNaNNowhere) {
+  // With division by zero and invalid operations trapping, a NaN or an
+  // infinity made anywhere in the pipeline ends the process with SIGFPE
+  // (the test then fails as a crash). The worker threads trap too: a TBB
+  // arena takes the floating-point settings of the thread that creates it,
+  // and the pipeline creates its own after the traps are on.
+#if defined(__GLIBC__)
+  const std::string data = shared_data_dir();
+  if (data.empty()) GTEST_SKIP() << "../shared/data is absent";
+  const Floating_point_traps traps;
+  const Poses poses = DAQM::read_pose_set({data + "/" + GetParam()}, 2);
+  for (const std::string combine : {"reference", "max"})
+    for (int threads : {1, 2}) {
+      Mesh quad;
+      DAQM::quadrangulate_poses(poses.reference_mesh(), poses, quad,
+                                DAQM::parameters::number_of_output_faces(2000.,
+                                DAQM::parameters::extremal_combiner(DAQM::Any_combiner(combine),
+                                DAQM::parameters::number_of_threads(threads))));
+      EXPECT_GT(quad.number_of_faces(), 0u) << combine << ", " << threads << " threads";
+    }
+#else
+  GTEST_SKIP() << "floating-point traps need glibc's feenableexcept";
+#endif
+}
+
+INSTANTIATE_TEST_SUITE_P(Data, Trapped_sets,
+                         ::testing::Values("cube", "cylinder", "cheburashka", "cat-poses", "lion-poses", "horse-gallop", "samba"));
 
 TEST(FieldFile, RoundTripsMetricAndGuidance) {
   Poses poses = DAQM::make_arm_poses(3);
