@@ -442,18 +442,6 @@ TEST(QuadMesh, BoundaryPointsKeepToTheirOwnLipOfAShutSlit) {
   expect_same_adjacency_from_triangles(d);
 }
 
-namespace {
-
-// Pose positions of the boundary vertices, as Boundary_chords takes them.
-std::vector<Eigen::Vector3d> boundary_positions(const std::vector<std::uint32_t>& vertices,
-                                                const std::vector<Eigen::Vector3d>& pose) {
-  std::vector<Eigen::Vector3d> p;
-  for (std::uint32_t v : vertices) p.push_back(pose[v]);
-  return p;
-}
-
-} // namespace
-
 TEST(QuadMesh, BoundaryChordSagittaOnACircleOfKnownRadius) {
   // A disk of radius 1 (64 boundary vertices), and a pose scaled by 2: the
   // chord over 8 edges has sagitta 2 (1 - cos(pi / 8)) there, more than in
@@ -470,7 +458,7 @@ TEST(QuadMesh, BoundaryChordSagittaOnACircleOfKnownRadius) {
   std::vector<Eigen::Vector3d> scaled = d.reference_points;
   for (auto& p : scaled) p *= 2.;
   const DAQM::internal::Boundary_chords chords(
-      d, vertices, {boundary_positions(vertices, d.reference_points), boundary_positions(vertices, scaled)});
+      d, vertices, {DAQM::internal::Boundary_chords::positions_of(vertices, d.reference_points), DAQM::internal::Boundary_chords::positions_of(vertices, scaled)});
   DAQM::internal::Boundary_point start;
   EXPECT_TRUE(chords.locate(Eigen::Vector3d(1., 0., 0.), 0, start));  // face 0 has the edge from angle 0
   auto at_angle = [&](double a) { return chords.locate_along(Eigen::Vector3d(std::cos(a), std::sin(a), 0.), start); };
@@ -503,7 +491,7 @@ TEST(QuadMesh, BoundaryChordsBalanceTowardWhereAPoseBendsTheBoundary) {
   std::vector<Eigen::Vector3d> bent = d.reference_points;
   for (auto& p : bent)
     if (p.y() == 0. && p.x() < 0.8) p.y() = 0.1 * std::pow(std::sin(3.14159265358979323846 * p.x() / 0.8), 3);
-  const DAQM::internal::Boundary_chords both(d, vertices, {boundary_positions(vertices, d.reference_points), boundary_positions(vertices, bent)});
+  const DAQM::internal::Boundary_chords both(d, vertices, {DAQM::internal::Boundary_chords::positions_of(vertices, d.reference_points), DAQM::internal::Boundary_chords::positions_of(vertices, bent)});
   const DAQM::internal::Boundary_chords rest(d, vertices, {});
   auto on_bottom = [&](const DAQM::internal::Boundary_chords& c, double x) {
     DAQM::internal::Boundary_point b;

@@ -1,7 +1,7 @@
 // daqm evaluate: how well a quad mesh on pose 0 (made by daqm or any other tool) does in every pose.
 #include "commands.h"
-#include "output_paths.h"
 #include "evaluation_report.h"
+#include "output_paths.h"
 
 #include <CGAL/Deformation_aware_quad_meshing/field_io.h>
 

@@ -3,10 +3,11 @@
 #ifndef DAQM_TOOLS_OUTPUT_PATHS_H
 #define DAQM_TOOLS_OUTPUT_PATHS_H
 
+#include <CGAL/Deformation_aware_quad_meshing/pose_set.h>
+
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -65,8 +66,7 @@ inline CLI::Validator writable_file(std::vector<std::string> extensions = {}) {
   return CLI::Validator(
       [extensions](std::string& file) -> std::string {
         if (!extensions.empty()) {
-          std::string e = std::filesystem::path(file).extension().string();
-          std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+          const std::string e = CGAL::Deformation_aware_quad_meshing::internal::lowercase_extension(file);
           if (std::find(extensions.begin(), extensions.end(), e) == extensions.end()) {
             std::string list;
             for (std::size_t i = 0; i < extensions.size(); ++i)

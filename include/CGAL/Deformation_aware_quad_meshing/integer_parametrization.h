@@ -228,9 +228,7 @@ template <typename Domain>
 void remove_flips(const Domain& d, Integer_lattice& L, Integer_parametrization_report& report, int passes = 8) {
   const std::size_t nv = d.number_of_vertices(), nf = d.number_of_faces();
   const auto& T = d.triangles;
-  std::vector<std::vector<std::uint32_t>> vertex_edges(nv);
-  for (std::uint32_t e = 0; e < L.edge_vertices.size(); ++e)
-    for (std::uint32_t v : L.edge_vertices[e]) vertex_edges[v].push_back(e);
+  const Incident_edges vertex_edges = incident_edges(L.edge_vertices, nv);
   auto badness = [&](std::uint32_t v) {
     double b = 0.;
     for (std::size_t k = d.vertex_face_offsets[v]; k < d.vertex_face_offsets[v + 1]; ++k) {

@@ -101,10 +101,21 @@ struct Polygon_soup {
   std::vector<std::vector<std::size_t>> faces;
 };
 
+/// The extension of `p`, lower case, with its dot.
+inline std::string lowercase_extension(const std::filesystem::path& p) {
+  std::string e = p.extension().string();
+  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return e;
+}
+
+inline void require_file(const std::string& file, const std::string& what) {
+  if (!std::filesystem::exists(file)) throw Input_error(what + " (" + file + "): file not found");
+}
+
 template <typename Point>
 Polygon_soup<Point> read_soup(const std::string& file, const std::string& what) {
   Polygon_soup<Point> soup;
-  if (!std::filesystem::exists(file)) throw Input_error(what + " (" + file + "): file not found");
+  require_file(file, what);
   bool ok = false;
   try {
     ok = CGAL::IO::read_polygon_soup(file, soup.points, soup.faces);
@@ -201,24 +212,19 @@ void check_same_connectivity(const Polygon_soup<Point>& ref, const std::string& 
 template <typename Point>
 std::vector<Point> read_pose_positions(const std::string& file, const Polygon_soup<Point>& ref, const std::string& ref_file,
                                        const std::string& what) {
-  std::string e = std::filesystem::path(file).extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  if (e != ".obj") {
+  if (lowercase_extension(file) != ".obj") {
     Polygon_soup<Point> soup = read_soup<Point>(file, what);
     check_same_connectivity(ref, ref_file, soup, what + " (" + file + ")");
     return std::move(soup.points);
   }
-  if (!std::filesystem::exists(file)) throw Input_error(what + " (" + file + "): file not found");
+  require_file(file, what);
   std::vector<Point> points;
-  Obj_pose_reader::read(file, ref.points.size(), ref.faces.size(),
-                        [&](std::size_t f) -> const std::vector<std::size_t>& { return ref.faces[f]; },
-                        what + " (" + file + ")", ref_file, points);
+  Obj_pose_reader::read(file, ref.points.size(), ref.faces, what + " (" + file + ")", ref_file, points);
   return points;
 }
 
 inline bool has_mesh_extension(const std::filesystem::path& p) {
-  std::string e = p.extension().string();
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  const std::string e = lowercase_extension(p);
   return e == ".off" || e == ".obj" || e == ".ply";
 }
 

@@ -141,8 +141,7 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   std::vector<std::uint32_t> boundary_vertices = internal::Boundary_chords::boundary_vertices(domain);
   std::vector<std::vector<Eigen::Vector3d>> boundary_poses;
   const internal::Pose_observer observe = [&](std::size_t, const std::vector<Eigen::Vector3d>& points) {
-    boundary_poses.emplace_back();
-    for (std::uint32_t v : boundary_vertices) boundary_poses.back().push_back(points[v]);
+    boundary_poses.push_back(internal::Boundary_chords::positions_of(boundary_vertices, points));
   };
   report.metric = internal::compute_deformation_metric_on(domain, poses, metric, combiner, guidance,
                                                           boost::make_iterator_property_map(metric_of.begin(), fim),

@@ -70,6 +70,15 @@ public:
     return v;
   }
 
+  /// The points of `vertices` (from `boundary_vertices()`) among a pose's.
+  static std::vector<Eigen::Vector3d> positions_of(const std::vector<std::uint32_t>& vertices,
+                                                   const std::vector<Eigen::Vector3d>& points) {
+    std::vector<Eigen::Vector3d> p;
+    p.reserve(vertices.size());
+    for (std::uint32_t v : vertices) p.push_back(points[v]);
+    return p;
+  }
+
   /// `vertices` from `boundary_vertices(g)`; `poses[i][j]` is vertex
   /// `vertices[j]` in pose i (none: pose 0 alone, from g's points). Of many
   /// poses, the `max_poses` that bend the boundary most are kept (see
@@ -77,10 +86,7 @@ public:
   Boundary_chords(const Triangle_geometry& g, std::vector<std::uint32_t> vertices,
                   std::vector<std::vector<Eigen::Vector3d>> poses, std::size_t max_poses = 16)
       : m_g(g), m_vertices(std::move(vertices)), m_poses(std::move(poses)) {
-    if (m_poses.empty()) {
-      m_poses.emplace_back();
-      for (std::uint32_t v : m_vertices) m_poses.back().push_back(g.reference_points[v]);
-    }
+    if (m_poses.empty()) m_poses.push_back(positions_of(m_vertices, g.reference_points));
     const std::size_t n = m_vertices.size();
     m_along.assign(n, {n, n});
     for (std::size_t f = 0; f < g.number_of_faces(); ++f)

@@ -111,6 +111,29 @@ struct Integer_lattice {
   }
 };
 
+/// The edges at each vertex, both ends, in edge order.
+struct Incident_edges {
+  std::vector<std::uint32_t> offsets, edges;
+  struct Range {
+    const std::uint32_t *first, *last;
+    const std::uint32_t* begin() const { return first; }
+    const std::uint32_t* end() const { return last; }
+  };
+  Range operator[](std::size_t v) const { return {edges.data() + offsets[v], edges.data() + offsets[v + 1]}; }
+};
+
+inline Incident_edges incident_edges(const std::vector<std::array<std::uint32_t, 2>>& edge_vertices, std::size_t nv) {
+  Incident_edges r;
+  r.offsets.assign(nv + 1, 0);
+  r.edges.resize(2 * edge_vertices.size());
+  for (const auto& ev : edge_vertices) { ++r.offsets[ev[0] + 1]; ++r.offsets[ev[1] + 1]; }
+  for (std::size_t v = 0; v < nv; ++v) r.offsets[v + 1] += r.offsets[v];
+  std::vector<std::uint32_t> fill(r.offsets.begin(), r.offsets.end() - 1);
+  for (std::uint32_t e = 0; e < edge_vertices.size(); ++e)
+    for (std::uint32_t v : edge_vertices[e]) r.edges[fill[v]++] = e;
+  return r;
+}
+
 /// Rotation k (b's lattice coordinates -> a's = R^k) of the closest match of
 /// b's cross, transported into a's plane, to a's.
 inline int lattice_matching(const Lattice_frame& fa, const Lattice_frame& fb) {
@@ -174,14 +197,7 @@ Integer_lattice build_integer_lattice(const Domain& d, const Hierarchy_level& fi
   for (std::size_t v = 0; v < nv; ++v) L.basis.push_back(lattice_frame(finest, v, cross[v], h).basis);
   auto frame = [&](std::uint32_t v) { return Lattice_frame(finest.position[v], finest.normal[v], L.basis[v]); };
   {
-    // Both ends' edges, in edge order per vertex (as the lists they replace).
-    std::vector<std::uint32_t> offsets(nv + 1, 0), incident(2 * ne);
-    for (const auto& ev : L.edge_vertices) { ++offsets[ev[0] + 1]; ++offsets[ev[1] + 1]; }
-    for (std::size_t v = 0; v < nv; ++v) offsets[v + 1] += offsets[v];
-    {
-      std::vector<std::uint32_t> fill(offsets.begin(), offsets.end() - 1);
-      for (std::uint32_t e = 0; e < ne; ++e) { incident[fill[L.edge_vertices[e][0]]++] = e; incident[fill[L.edge_vertices[e][1]]++] = e; }
-    }
+    const Incident_edges incident = incident_edges(L.edge_vertices, nv);
     std::vector<char> seen(nv, 0);
     std::vector<std::uint32_t> queue;
     for (std::uint32_t root = 0; root < nv; ++root) {
@@ -191,8 +207,8 @@ Integer_lattice build_integer_lattice(const Domain& d, const Hierarchy_level& fi
       for (std::size_t head = 0; head < queue.size(); ++head) {
         const std::uint32_t i = queue[head];
         const Lattice_frame fi = frame(i);
-        for (std::uint32_t n = offsets[i]; n < offsets[i + 1]; ++n) {
-          const std::uint32_t e = incident[n], j = L.edge_vertices[e][0] == i ? L.edge_vertices[e][1] : L.edge_vertices[e][0];
+        for (std::uint32_t e : incident[i]) {
+          const std::uint32_t j = L.edge_vertices[e][0] == i ? L.edge_vertices[e][1] : L.edge_vertices[e][0];
           if (seen[j]) continue;
           seen[j] = 1;
           // R^k maps j's coordinates to i's; j's member c = -k makes it the identity.

@@ -10,7 +10,6 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
-#include <functional>
 #include <sstream>
 #include <string>
 #include <system_error>
@@ -27,16 +26,14 @@ namespace internal {
 /// as a whole. Here the file is read in one block and numbers go through
 /// std::from_chars, which rounds as the stream readers do.
 ///
-/// `face(f)` gives the reference's face f, `faces` their number, `vertices`
-/// the reference's vertex count; `where` names the pose and file in errors,
-/// which also give the line, and `reference` the reference's file. Reads `v` and `f` lines (the first index of
+/// `vertices` is the reference's vertex count and `faces` its faces; `where`
+/// names the pose and file in errors, which also give the line, and
+/// `reference` the reference's file. Reads `v` and `f` lines (the first index of
 /// each `f` corner, negative indices counted back); other lines are skipped.
 class Obj_pose_reader {
 public:
-  using Face = std::function<const std::vector<std::size_t>&(std::size_t)>;
-
   template <typename Point>
-  static void read(const std::string& file, std::size_t vertices, std::size_t faces, const Face& face,
+  static void read(const std::string& file, std::size_t vertices, const std::vector<std::vector<std::size_t>>& faces,
                    const std::string& where, const std::string& reference, std::vector<Point>& points) {
     std::string text;
     {
@@ -88,8 +85,8 @@ public:
           if (n < 3) corner[n] = std::size_t(v);
           ++n;
         }
-        if (f >= faces) fail("more faces than the reference (" + reference + ") has, " + std::to_string(faces));
-        const std::vector<std::size_t>& t = face(f);
+        if (f >= faces.size()) fail("more faces than the reference (" + reference + ") has, " + std::to_string(faces.size()));
+        const std::vector<std::size_t>& t = faces[f];
         if (n != 3 || corner[0] != t[0] || corner[1] != t[1] || corner[2] != t[2]) {
           std::ostringstream m;
           m << "face " << f << " is (";
@@ -107,9 +104,9 @@ public:
     if (points.size() != vertices)
       throw Input_error(where + ": " + std::to_string(points.size()) + " vertices, but the reference (" + reference +
                         ") has " + std::to_string(vertices));
-    if (f != faces)
+    if (f != faces.size())
       throw Input_error(where + ": " + std::to_string(f) + " faces, but the reference (" + reference + ") has " +
-                        std::to_string(faces));
+                        std::to_string(faces.size()));
   }
 
 private:
