@@ -22,6 +22,7 @@
 #include <string>
 
 #include "peer_remesher.h"
+#include "../tools/malloc_tuning.h"
 
 namespace DAQM = CGAL::Deformation_aware_quad_meshing;
 using Mesh = DAQM::Pose_set<>::Mesh;
@@ -72,6 +73,7 @@ void row(const std::string& name, const DAQM::Pose_set<>& poses, double faces, c
 } // namespace
 
 int main(int argc, char** argv) {
+  daqm_tool::return_freed_blocks_promptly();  // as `daqm` does, so that the peak column is the tool's
   bool large = false, sets = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];

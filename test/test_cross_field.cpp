@@ -3,6 +3,7 @@
 
 #include <CGAL/Deformation_aware_quad_meshing/position_field.h>
 
+#include <random>
 #include <set>
 
 using namespace daqm_test;
@@ -44,6 +45,33 @@ TEST(CrossField, MetricTransportIsConsistentWithVectorTransport) {
     const Eigen::Matrix3d gji = DAQM::internal::transport_metric(gj, nj, ni);
     EXPECT_NEAR((R * oj).dot(gji * (R * pj)), oj.dot(gj * pj), 1e-12 * (1. + std::abs(oj.dot(gj * pj))));
     EXPECT_LT((gji * ni).norm(), 1e-12 * gji.norm());  // still a tangent tensor of plane i
+  }
+}
+
+TEST(CrossField, TransportedMetricsAreExactlySymmetricSoTheLevelsKeepTheirUpperTriangles) {
+  // The levels store their metrics as upper triangles (Symmetric_matrix3):
+  // that loses nothing only while every level metric is exactly symmetric,
+  // i.e. transports, their sums and quotients are.
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> u(-1., 1.);
+  for (int trial = 0; trial < 200; ++trial) {
+    Eigen::Matrix3d a;
+    for (int i = 0; i < 9; ++i) a.data()[i] = u(random);
+    const Eigen::Vector3d n_j = Eigen::Vector3d(u(random), u(random), u(random)).normalized();
+    const Eigen::Vector3d n_i = Eigen::Vector3d(u(random), u(random), u(random)).normalized();
+    const Eigen::Matrix3d g = a * a.transpose();
+    const Eigen::Matrix3d t = DAQM::internal::transport_metric(g, n_j, n_i);
+    ASSERT_TRUE(t == t.transpose()) << "trial " << trial;
+    DAQM::internal::Symmetric_matrix3 s(t);
+    ASSERT_TRUE(s.matrix() == t) << "trial " << trial;
+    // Entrywise like Eigen's operators on the full matrix.
+    const double w = u(random) + 2.;
+    Eigen::Matrix3d full = t;
+    full += w * t;
+    full /= 3. * w;
+    s += w * t;
+    s /= 3. * w;
+    ASSERT_TRUE(s.matrix() == full) << "trial " << trial;
   }
 }
 

@@ -5,6 +5,8 @@
 
 #include <CGAL/Deformation_aware_quad_meshing/quadrangulate_poses.h>
 
+#include <random>
+
 using namespace daqm_test;
 
 namespace {
@@ -232,4 +234,27 @@ TEST(CrossField, SalientGuidanceAddsAtMostHalfTheSingularitiesOfNoGuidance) {
     }
     EXPECT_LE(double(count[1]), 1.5 * double(count[0]) + 2.) << set << ": curvature " << count[1] << ", none " << count[0];
   }
+}
+
+TEST(IntegerParametrization, GroupedKeepsEachKeysValuesInOrderLikeAVectorPerKey) {
+  // The extraction's clusters and the island join's members: flat arrays
+  // instead of a vector per vertex, the same groups in the same order.
+  std::mt19937 random(3);
+  const std::size_t keys = 50;
+  std::vector<std::pair<std::size_t, int>> pairs;
+  for (int i = 0; i < 400; ++i) pairs.push_back({std::size_t(random() % 37), int(random() % 1000)});
+  std::vector<std::vector<int>> expected(keys);
+  for (const auto& [k, v] : pairs) expected[k].push_back(v);
+  const DAQM::internal::Grouped<int> grouped(keys, [&](const auto& put) {
+    for (const auto& [k, v] : pairs) put(k, v);
+  });
+  ASSERT_EQ(grouped.number_of_keys(), keys);
+  std::size_t empty = 0;
+  for (std::size_t k = 0; k < keys; ++k) {
+    const auto range = grouped[k];
+    EXPECT_EQ(std::vector<int>(range.begin(), range.end()), expected[k]) << "key " << k;
+    EXPECT_EQ(range.size(), expected[k].size());
+    empty += range.empty();
+  }
+  EXPECT_EQ(empty, keys - 37);  // keys 37 .. 49 never emitted
 }

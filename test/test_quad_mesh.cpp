@@ -377,8 +377,16 @@ void expect_same_adjacency_from_triangles(const DAQM::internal::Triangle_domain<
   EXPECT_EQ(from_triangles.face_neighbours, d.face_neighbours);
   EXPECT_EQ(from_triangles.vertex_faces, d.vertex_faces);
   EXPECT_EQ(from_triangles.degenerate, d.degenerate);
-  for (std::size_t f = 0; f < d.number_of_faces(); ++f)
-    EXPECT_LT((from_triangles.frames[f].n - d.frames[f].n).norm(), 1e-15) << "face " << f;
+  for (std::size_t f = 0; f < d.number_of_faces(); ++f) {
+    EXPECT_LT((from_triangles.frame_normal(f) - d.frame_normal(f)).norm(), 1e-15) << "face " << f;
+    // The frame is stored as (e1, n); rebuilt, it is the one the face's
+    // normal and first edge make, to the bit.
+    if (d.degenerate[f]) continue;
+    const DAQM::Tangent_frame made = DAQM::Tangent_frame::from_normal_and_tangent(
+        d.unit_normals[f], d.reference_points[d.triangles[f][1]] - d.reference_points[d.triangles[f][0]]);
+    const DAQM::Tangent_frame rebuilt = d.frame(f);
+    ASSERT_TRUE(rebuilt.e1 == made.e1 && rebuilt.e2 == made.e2 && rebuilt.n == made.n) << "face " << f;
+  }
 }
 
 } // namespace

@@ -1,4 +1,5 @@
 // daqm: deformation-aware quad meshing from the command line.
+#include "malloc_tuning.h"
 #include "commands.h"
 #include "output_paths.h"
 
@@ -34,6 +35,7 @@ void add_example_poses_command(CLI::App& app) {
 } // namespace daqm_tool
 
 int main(int argc, char** argv) {
+  daqm_tool::return_freed_blocks_promptly();
   CLI::App app{"daqm: one quad mesh with static connectivity that stays good in every pose "
                "(Zhou, Campen, Zorin, Tu, Silva 2018)"};
   app.require_subcommand(1);

@@ -56,7 +56,7 @@ std::size_t fill_missing_metrics(const Domain& d, std::vector<Eigen::Matrix3d>& 
       Eigen::Matrix3d s = Eigen::Matrix3d::Zero();
       int n = 0;
       for (int k = 0; k < 3; ++k) {
-        const std::int64_t g = d.face_neighbours[f][k];
+        const std::int32_t g = d.face_neighbours[f][k];
         if (g >= 0 && known[g]) { s += world[g]; ++n; }
       }
       if (n > 0) { now.push_back(f); value.push_back(s / n); }
@@ -64,7 +64,7 @@ std::size_t fill_missing_metrics(const Domain& d, std::vector<Eigen::Matrix3d>& 
     for (std::size_t j = 0; j < now.size(); ++j) { world[now[j]] = value[j]; known[now[j]] = 1; ++filled; progress = true; }
   }
   for (std::size_t f = 0; f < d.number_of_faces(); ++f)
-    if (!known[f]) { world[f] = d.frames[f].world(Tangent_tensor::identity()); ++filled; }  // no valid face in its component
+    if (!known[f]) { world[f] = d.frame(f).world(Tangent_tensor::identity()); ++filled; }  // no valid face in its component
   return filled;
 }
 
@@ -74,14 +74,19 @@ using Pose_observer = std::function<void(std::size_t pose, const std::vector<Eig
 
 /// `compute_deformation_metric()` on a domain already built (the whole
 /// pipeline shares its own: at 844k triangles a second one was 186 MB of the
-/// metric stage's peak), showing `observe` the poses the combiner uses.
+/// metric stage's peak), showing `observe` the poses the combiner uses. The
+/// results go to `face_metric` and `face_guidance`, indexed as the domain's
+/// faces and allocated only once the poses are done: at 844k triangles, with
+/// the poses' data still held, they and a copy of the world tensors made the
+/// peak of the whole pipeline (629 MB of heap).
 template <typename TriangleMesh, typename PoseRange, typename PoseMetric, typename Combiner, typename Guidance,
-          typename FaceMetricMap, typename FaceGuidanceMap, typename NamedParameters>
+          typename NamedParameters>
 Deformation_metric_report compute_deformation_metric_on(const Triangle_domain<TriangleMesh>& domain,
                                                         const PoseRange& poses, const PoseMetric& metric,
                                                         Combiner& combiner, const Guidance& guidance,
-                                                        FaceMetricMap face_metric_map,
-                                                        FaceGuidanceMap face_guidance_map, const NamedParameters& np,
+                                                        std::vector<Eigen::Matrix3d>& face_metric,
+                                                        std::vector<Guidance_direction>& face_guidance,
+                                                        const NamedParameters& np,
                                                         const Pose_observer& observe = Pose_observer()) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
@@ -104,22 +109,23 @@ Deformation_metric_report compute_deformation_metric_on(const Triangle_domain<Tr
   report.poses = np_;
   report.pose_faces.resize(np_);
 
-  internal::Pose_geometry<Domain> pose(domain);
-  std::unique_ptr<internal::Jet_fitter> fitter;
-  if (need_curvature) fitter = std::make_unique<internal::Jet_fitter>(domain, rings);
-  std::vector<Principal_curvatures> curvatures;
   Rosy_guidance_accumulator rosy;
   rosy.begin(nf);
   combiner.begin(nf);
 
+  // The poses' data lives in this lambda only, so that it is freed before the
+  // results are written.
+  internal::with_threads(threads, [&] {
+  internal::Pose_geometry<Domain> pose(domain);
+  std::unique_ptr<internal::Jet_fitter> fitter;
+  if (need_curvature) fitter = std::make_unique<internal::Jet_fitter>(domain, rings);
+  std::vector<Principal_curvatures> curvatures;
   // Later passes replay the pulled-back metrics of pass 0 when they fit in the
   // cache budget; otherwise every pass streams the poses again (memory O(faces)).
   const bool use_cache = double(nf) * double(np_) * sizeof(Tangent_tensor) <= cache_bytes;
   std::vector<Tangent_tensor> cache;
   bool cache_filled = false;
   auto skipped = [](const Tangent_tensor& g) { return std::isnan(g.xx); };
-
-  internal::with_threads(threads, [&] {
   for (unsigned pass = 0;; ++pass) {
     combiner.begin_pass(pass);
     const bool guide = pass == 0 && !no_guidance;
@@ -197,21 +203,19 @@ Deformation_metric_report compute_deformation_metric_on(const Triangle_domain<Tr
   }
   });
 
-  std::vector<Eigen::Matrix3d> world(nf);
+  face_metric.assign(nf, Eigen::Matrix3d::Zero());
   std::vector<char> known(nf, 0);
   for (std::size_t f = 0; f < nf; ++f) {
     const Tangent_tensor g = combiner.result(f);
     known[f] = !domain.degenerate[f] && g.determinant() > 0. && g.is_finite();
-    world[f] = known[f] ? domain.frames[f].world(g) : Eigen::Matrix3d::Zero();
+    if (known[f]) face_metric[f] = domain.frame(f).world(g);
   }
-  report.filled_faces = internal::fill_missing_metrics(domain, world, known);
+  report.filled_faces = internal::fill_missing_metrics(domain, face_metric, known);
+  face_guidance.resize(nf);
   for (std::size_t f = 0; f < nf; ++f) {
-    put(face_metric_map, domain.faces[f], world[f]);
-    Guidance_direction gd;
     const auto r = rosy.result(f);
-    gd.direction = domain.frames[f].world(r.first);
-    gd.weight = domain.degenerate[f] ? 0. : r.second;
-    put(face_guidance_map, domain.faces[f], gd);
+    face_guidance[f].direction = domain.frame(f).world(r.first);
+    face_guidance[f].weight = domain.degenerate[f] ? 0. : r.second;
   }
   report.seconds_total = std::chrono::duration<double>(Clock::now() - start).count();
   return report;
@@ -252,8 +256,15 @@ Deformation_metric_report compute_deformation_metric(const TriangleMesh& mesh, c
                                                      FaceGuidanceMap face_guidance_map,
                                                      const NamedParameters& np = CGAL::parameters::default_values()) {
   const internal::Triangle_domain<TriangleMesh> domain(mesh, internal::reference_point_map(mesh, np));
-  return internal::compute_deformation_metric_on(domain, poses, metric, combiner, guidance, face_metric_map,
-                                                 face_guidance_map, np);
+  std::vector<Eigen::Matrix3d> face_metric;
+  std::vector<Guidance_direction> face_guidance;
+  const Deformation_metric_report report =
+      internal::compute_deformation_metric_on(domain, poses, metric, combiner, guidance, face_metric, face_guidance, np);
+  for (std::size_t f = 0; f < domain.number_of_faces(); ++f) {
+    put(face_metric_map, domain.faces[f], face_metric[f]);
+    put(face_guidance_map, domain.faces[f], face_guidance[f]);
+  }
+  return report;
 }
 
 /// \ingroup PkgDAQMRef

@@ -3,7 +3,7 @@
 #define CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTEGER_PARAMETRIZATION_H
 
 #include <CGAL/Deformation_aware_quad_meshing/position_field.h>
-
+#include <CGAL/Deformation_aware_quad_meshing/internal/grouped.h>
 
 #include <algorithm>
 #include <limits>
@@ -74,7 +74,7 @@ void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrizati
   };
   // Neighbour face across slot k of f (and its slot), or -1.
   auto across = [&](std::size_t f, int k, int& slot) -> std::int64_t {
-    const std::int64_t g = d.face_neighbours[f][k];
+    const std::int32_t g = d.face_neighbours[f][k];
     if (g < 0) return -1;
     const std::uint32_t e = L.face_edges[f][k];
     for (int j = 0; j < 3; ++j)
@@ -267,9 +267,11 @@ void remove_flips(const Domain& d, Integer_lattice& L, Integer_parametrization_r
   for (std::uint32_t e = 0; e < L.edge_vertices.size(); ++e)
     if (L.offset[e].isZero() && L.rotation[e] == 0)
       cluster_of[root(L.edge_vertices[e][0])] = root(L.edge_vertices[e][1]);
-  std::vector<std::vector<std::uint32_t>> members(nv);
-  for (std::uint32_t v = 0; v < nv; ++v) members[root(v)].push_back(v);
-  for (const std::vector<std::uint32_t>& c : members) {
+  const Grouped<std::uint32_t> members(nv, [&](const auto& put) {
+    for (std::uint32_t v = 0; v < nv; ++v) put(root(v), v);
+  });
+  for (std::size_t cluster = 0; cluster < nv; ++cluster) {
+    const Grouped<std::uint32_t>::Range c = members[cluster];
     bool keep = false, first = true, island = true;
     Eigen::Vector2i t = Eigen::Vector2i::Zero();
     for (std::uint32_t v : c) {
@@ -335,7 +337,7 @@ void remove_flips(const Domain& d, Integer_lattice& L, Integer_parametrization_r
 /// a gather per vertex, so its result does not depend on the thread count.
 template <typename Domain>
 std::vector<Eigen::Vector3d> solve_positions_with_offsets(const Domain& d, const Integer_lattice& L,
-                                                          const std::vector<Eigen::Vector3d>& q, double anchor = 0.01,
+                                                          std::vector<Eigen::Vector3d> q, double anchor = 0.01,
                                                           int iterations = 200, double tolerance = 1e-8) {
   using Column3 = Eigen::Array3d;
   const std::size_t nv = d.number_of_vertices();
@@ -347,8 +349,14 @@ std::vector<Eigen::Vector3d> solve_positions_with_offsets(const Domain& d, const
     std::vector<std::size_t> fill(offsets.begin(), offsets.end() - 1);
     for (const auto& ev : L.edge_vertices) { neighbours[fill[ev[0]]++] = ev[1]; neighbours[fill[ev[1]]++] = ev[0]; }
   }
-  std::vector<Eigen::Vector3d> x(q), rhs(nv), r(nv), z(nv), p(nv), Ap(nv);
+  // Four vectors, not six: the right-hand side becomes the residual in place
+  // and the preconditioned residual is recomputed where read (the same
+  // numbers; 20 MB less at 844k triangles, at the pipeline's peak).
+  // q is taken by value, so that a caller done with it can move it in: it becomes the first iterate.
+  std::vector<Eigen::Vector3d> r(nv), p(nv), Ap(nv);
+  std::vector<Eigen::Vector3d>& rhs = r;
   for (std::size_t v = 0; v < nv; ++v) rhs[v] = anchor * q[v];
+  std::vector<Eigen::Vector3d> x = std::move(q);
   for (std::size_t e = 0; e < L.edge_vertices.size(); ++e) {
     const std::uint32_t a = L.edge_vertices[e][0], b = L.edge_vertices[e][1];
     const Eigen::Vector3d target = L.basis[a] * L.offset[e].cast<double>();
@@ -356,6 +364,7 @@ std::vector<Eigen::Vector3d> solve_positions_with_offsets(const Domain& d, const
     rhs[b] += target;
   }
   auto diagonal = [&](std::size_t v) { return anchor + double(offsets[v + 1] - offsets[v]); };
+  auto preconditioned = [&](std::size_t v) -> Eigen::Vector3d { return r[v] / diagonal(v); };
   auto apply = [&](const std::vector<Eigen::Vector3d>& in, std::vector<Eigen::Vector3d>& out) {
     parallel_for_each_index(nv, 0, [&](std::size_t v) {
       Eigen::Vector3d s = diagonal(v) * in[v];
@@ -363,24 +372,26 @@ std::vector<Eigen::Vector3d> solve_positions_with_offsets(const Domain& d, const
       out[v] = s;
     });
   };
-  auto precondition = [&](const std::vector<Eigen::Vector3d>& in, std::vector<Eigen::Vector3d>& out) {
-    for (std::size_t v = 0; v < nv; ++v) out[v] = in[v] / diagonal(v);
-  };
   auto dot = [&](const std::vector<Eigen::Vector3d>& u, const std::vector<Eigen::Vector3d>& w) {
     Column3 s = Column3::Zero();
     for (std::size_t v = 0; v < nv; ++v) s += u[v].array() * w[v].array();
     return s;
   };
+  auto dot_preconditioned = [&] {
+    Column3 s = Column3::Zero();
+    for (std::size_t v = 0; v < nv; ++v) s += r[v].array() * preconditioned(v).array();
+    return s;
+  };
+  const Column3 rhs_norm2 = dot(rhs, rhs);
   apply(x, Ap);
   for (std::size_t v = 0; v < nv; ++v) r[v] = rhs[v] - Ap[v];
-  const Column3 rhs_norm2 = dot(rhs, rhs);
   const Column3 threshold = (tolerance * tolerance * rhs_norm2).max(std::numeric_limits<double>::min());
   // A coordinate whose right-hand side is zero has the solution zero.
   for (int c = 0; c < 3; ++c)
     if (rhs_norm2[c] == 0.) for (auto& xv : x) xv[c] = 0.;
   Eigen::Array<bool, 3, 1> active = dot(r, r) >= threshold && rhs_norm2 > 0.;
-  precondition(r, p);
-  Column3 r_dot_z = dot(r, p);
+  for (std::size_t v = 0; v < nv; ++v) p[v] = preconditioned(v);
+  Column3 r_dot_z = dot_preconditioned();
   for (int i = 0; i < iterations && active.any(); ++i) {
     apply(p, Ap);
     const Column3 pAp = dot(p, Ap);
@@ -393,14 +404,15 @@ std::vector<Eigen::Vector3d> solve_positions_with_offsets(const Domain& d, const
     const Column3 r_norm2 = dot(r, r);
     for (int c = 0; c < 3; ++c) active[c] = active[c] && !(r_norm2[c] < threshold[c]);
     if (!active.any()) break;
-    precondition(r, z);
-    const Column3 next = dot(r, z);
+    const Column3 next = dot_preconditioned();
     Column3 beta = Column3::Zero();
     for (int c = 0; c < 3; ++c) if (active[c]) beta[c] = next[c] / r_dot_z[c];
     r_dot_z = next;
-    for (std::size_t v = 0; v < nv; ++v)
+    for (std::size_t v = 0; v < nv; ++v) {
+      const Eigen::Vector3d z = preconditioned(v);
       for (int c = 0; c < 3; ++c)
-        if (active[c]) p[v][c] = z[v][c] + beta[c] * p[v][c];
+        if (active[c]) p[v][c] = z[c] + beta[c] * p[v][c];
+    }
   }
   return x;
 }

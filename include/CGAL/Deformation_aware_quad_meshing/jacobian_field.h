@@ -177,7 +177,7 @@ void vertex_jacobians(const TriangleMesh& mesh, PosePointMap pose_point_map, Ver
     Tangent_frame pf;
     Eigen::Matrix2d J;
     pose.jacobian(f, pf, J);
-    const Eigen::Matrix3d Jw = pf.basis() * J * domain.frames[f].basis().transpose();
+    const Eigen::Matrix3d Jw = pf.basis() * J * domain.frame(f).basis().transpose();
     for (int k = 0; k < 3; ++k) {
       const std::size_t v = domain.triangles[f][k];
       const Eigen::Matrix3d to_face0 = rotation_between_normals(domain.vertex_normals[v], domain.unit_normals[f]);
@@ -208,7 +208,7 @@ void reference_face_frames(const TriangleMesh& mesh, FaceFrameMap frame_map,
                            const NamedParameters& np = CGAL::parameters::default_values()) {
   auto vpm = internal::reference_point_map(mesh, np);
   const internal::Triangle_domain<TriangleMesh> domain(mesh, vpm);
-  for (std::size_t f = 0; f < domain.number_of_faces(); ++f) put(frame_map, domain.faces[f], domain.frames[f]);
+  for (std::size_t f = 0; f < domain.number_of_faces(); ++f) put(frame_map, domain.faces[f], domain.frame(f));
 }
 
 } // namespace Deformation_aware_quad_meshing

@@ -169,7 +169,7 @@ std::vector<std::vector<char>> near_sharp_edges(const Domain& d, const std::vect
   sharp[0].assign(levels[0].size(), 0);
   for (std::size_t f = 0; f < d.number_of_faces(); ++f)
     for (int k = 0; k < 3; ++k) {
-      const std::int64_t g = d.face_neighbours[f][k];
+      const std::int32_t g = d.face_neighbours[f][k];
       if (g < std::int64_t(f) || d.degenerate[f] || d.degenerate[std::size_t(g)] ||
           d.unit_normals[f].dot(d.unit_normals[std::size_t(g)]) >= sharp_edge_cosine)
         continue;
@@ -201,7 +201,7 @@ Position_field_report solve_position_field(const Field_problem<TriangleMesh>& p,
   for (std::size_t k = 1; k < levels.size(); ++k) {
     cross[k].resize(levels[k].size());
     for (std::size_t c = 0; c < levels[k].size(); ++c) {
-      const Rosy_vertex rv = rosy_vertex(levels[k].normal[c], levels[k].metric[c]);
+      const Rosy_vertex rv = rosy_vertex(levels[k].normal[c], levels[k].metric[c].matrix());
       const std::int64_t f = levels[k].fine[c][0];
       const Eigen::Matrix3d R = rotation_between_normals(levels[k - 1].normal[f], levels[k].normal[c]);
       cross[k][c] = from_whitened(rv, std::arg(whitened(rv, R * cross[k - 1][f])));

@@ -3,6 +3,7 @@
 #define CGAL_DEFORMATION_AWARE_QUAD_MESHING_QUAD_EXTRACTION_H
 
 #include <CGAL/Deformation_aware_quad_meshing/integer_parametrization.h>
+#include <CGAL/Deformation_aware_quad_meshing/internal/grouped.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -163,18 +164,19 @@ private:
   void place_clusters() {
     const Domain& d = m_d;
     const std::size_t nv = d.number_of_vertices();
-    std::vector<std::vector<std::uint32_t>> members(nv);
-    for (std::uint32_t v = 0; v < nv; ++v) members[find(v)].push_back(v);
-    std::vector<std::vector<std::array<std::uint32_t, 3>>> boundary_edges(nv);  // ends and face
-    std::vector<char> on_boundary(nv, 0);
-    for (std::size_t f = 0; f < d.number_of_faces(); ++f)
-      for (int k = 0; k < 3; ++k)
-        if (d.is_feature_edge(f, k)) {
-          const std::uint32_t a = d.triangles[f][k], b = d.triangles[f][(k + 1) % 3];
-          boundary_edges[a].push_back({a, b, std::uint32_t(f)});
-          boundary_edges[b].push_back({a, b, std::uint32_t(f)});
-          on_boundary[a] = on_boundary[b] = 1;
-        }
+    const Grouped<std::uint32_t> members(nv, [&](const auto& put) {
+      for (std::uint32_t v = 0; v < nv; ++v) put(find(v), v);
+    });
+    const Grouped<std::array<std::uint32_t, 3>> boundary_edges(nv, [&](const auto& put) {  // ends and face
+      for (std::size_t f = 0; f < d.number_of_faces(); ++f)
+        for (int k = 0; k < 3; ++k)
+          if (d.is_feature_edge(f, k)) {
+            const std::uint32_t a = d.triangles[f][k], b = d.triangles[f][(k + 1) % 3];
+            put(a, {a, b, std::uint32_t(f)});
+            put(b, {a, b, std::uint32_t(f)});
+          }
+    });
+    auto on_boundary = [&](std::uint32_t m) { return !boundary_edges[m].empty(); };
     std::vector<double> angle_deficit(nv, 2. * 3.14159265358979323846);
     for (const auto& t : d.triangles)
       for (int k = 0; k < 3; ++k) {
@@ -196,7 +198,7 @@ private:
     };
     const Work_kernel::Construct_projected_point_3 project;
     for (Vertex v : m_work.vertices()) {
-      const std::vector<std::uint32_t>& mem = members[std::uint32_t(v)];
+      const Grouped<std::uint32_t>::Range mem = members[std::uint32_t(v)];
       Eigen::Vector3d mean = Eigen::Vector3d::Zero();
       for (std::uint32_t m : mem) mean += m_q[m];
       mean /= double(mem.size());
@@ -206,7 +208,7 @@ private:
       bool boundary = false;
       std::int64_t kept = -1;
       for (std::uint32_t m : mem)
-        if (on_boundary[m]) {
+        if (on_boundary(m)) {
           boundary = true;
           if (kept < 0 && is_corner(m)) kept = m;
         }
@@ -256,7 +258,7 @@ private:
   /// the quads cut it off (Hausdorff 1.96 % of the diagonal at 4000 quads).
   /// Only raised: a point on a sharp edge lies above its members' mean point
   /// and stays there (lowered, the shared box lost vertices off an edge).
-  Eigen::Vector3d lifted_onto_members(const Eigen::Vector3d& point, const std::vector<std::uint32_t>& members) const {
+  Eigen::Vector3d lifted_onto_members(const Eigen::Vector3d& point, const Grouped<std::uint32_t>::Range& members) const {
     Eigen::Vector3d centre = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
     for (std::uint32_t m : members) {
       centre += m_d.reference_points[m];

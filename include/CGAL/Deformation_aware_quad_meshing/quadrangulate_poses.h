@@ -113,7 +113,6 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   using Clock = std::chrono::steady_clock;
   auto seconds = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
   const auto metric = internal::choose(np, internal_np::pose_metric_t{}, Euclidean_metric());
-  auto combiner = internal::choose(np, internal_np::extremal_combiner_t{}, Approximate_maximum_combiner());
   const auto guidance = internal::choose(np, internal_np::orientation_guidance_t{}, Curvature_guidance());
   const double target = internal::choose(np, internal_np::number_of_output_faces_t{}, 1000.);
   const bool quad_dominant = internal::choose(np, internal_np::quad_dominant_t{}, false);
@@ -135,18 +134,20 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   const auto vpm = internal::reference_point_map(reference_mesh, np);
   internal::Triangle_domain<TriangleMesh> domain(reference_mesh, vpm);
   auto fim = CGAL::get_initialized_face_index_map(reference_mesh);
-  std::vector<Eigen::Matrix3d> metric_of(domain.number_of_faces());
-  std::vector<Guidance_direction> guidance_of(domain.number_of_faces());
+  std::vector<Eigen::Matrix3d> metric_of;
+  std::vector<Guidance_direction> guidance_of;
   // The boundary in the poses combined, for the boundary chords below.
   std::vector<std::uint32_t> boundary_vertices = internal::Boundary_chords::boundary_vertices(domain);
   std::vector<std::vector<Eigen::Vector3d>> boundary_poses;
   const internal::Pose_observer observe = [&](std::size_t, const std::vector<Eigen::Vector3d>& points) {
     boundary_poses.push_back(internal::Boundary_chords::positions_of(boundary_vertices, points));
   };
-  report.metric = internal::compute_deformation_metric_on(domain, poses, metric, combiner, guidance,
-                                                          boost::make_iterator_property_map(metric_of.begin(), fim),
-                                                          boost::make_iterator_property_map(guidance_of.begin(), fim), np,
-                                                          boundary_vertices.empty() ? internal::Pose_observer() : observe);
+  report.metric = [&] {
+    // The combiner's state is needed in this stage only (34 MB at 844k triangles for the maximum).
+    auto combiner = internal::choose(np, internal_np::extremal_combiner_t{}, Approximate_maximum_combiner());
+    return internal::compute_deformation_metric_on(domain, poses, metric, combiner, guidance, metric_of, guidance_of,
+                                                   np, boundary_vertices.empty() ? internal::Pose_observer() : observe);
+  }();
   report.seconds_metric = seconds(t0);
 
   // Fields on the (refined) reference.
@@ -232,7 +233,7 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     const internal::Sheet_location l = sheets.onto_feature(sheets.closest(p, face), feature_radius);
     face = l.face;
     on = l.point;
-    n = surface.frames[l.face].n;
+    n = surface.frame_normal(l.face);
   };
   // A boundary vertex slides half way to where the chords to its two
   // neighbours stray equally from the reference's boundary, in the worst of
@@ -268,18 +269,21 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     Position_field_report position = internal::solve_position_field(problem, cross, h, field_options.iterations,
                                                                      field_options.threads, field_options.align_boundary, q);
     fields_s += seconds(t0);
+    note("position field");
     t0 = Clock::now();
     Integer_parametrization_report integer;
     internal::Integer_lattice lattice =
         internal::build_integer_lattice(problem.domain, problem.levels[0], cross, q, h, integer);
+    if (!store_fields) internal::release(lattice.cross);  // nothing else reads the combed cross
     position.singular_faces = internal::position_singular_faces(problem.domain, lattice);
     internal::cancel_residuals(problem.domain, lattice, integer);
     internal::remove_flips(problem.domain, lattice, integer);
     internal::count_lattice_defects(problem.domain, lattice, integer);
+    note("integer offsets");
     lattice.release_flow_data();
     std::vector<Eigen::Vector3d> q_even;
     internal::with_threads(field_options.threads,
-                           [&] { q_even = internal::solve_positions_with_offsets(problem.domain, lattice, q); });
+                           [&] { q_even = internal::solve_positions_with_offsets(problem.domain, lattice, std::move(q)); });
     internal::release(lattice.basis);
     internal::release(q);
     Extraction_report extraction;
@@ -297,6 +301,7 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
       project(internal::to_vector(m.point(v)), surface_face[v], on, n);
       m.point(v) = internal::to_point(on);
     }
+    note("quad extraction");
     Quad_cleanup_report cleaned;
     if (cleanup && !quad_dominant) m = internal::Quad_cleanup(m, project).run(0, cleaned);
     extraction_s += seconds(t0);

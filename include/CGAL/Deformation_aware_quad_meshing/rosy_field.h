@@ -87,7 +87,7 @@ public:
               std::uint64_t seed)
       : m_l(l), m_boundary(boundary_tangent), m_guidance_weight(guidance_weight), m_seed(seed) {
     m_v.resize(l.size());
-    for (std::size_t i = 0; i < l.size(); ++i) m_v[i] = rosy_vertex(l.normal[i], l.metric[i]);
+    for (std::size_t i = 0; i < l.size(); ++i) m_v[i] = rosy_vertex(l.normal[i], l.metric[i].matrix());
   }
   /// One g-unit world vector per vertex: the cross representative.
   std::vector<Eigen::Vector3d> state;
@@ -204,13 +204,13 @@ Hierarchy_level finest_level(const Domain& d, FaceMetricMap face_metric, FaceGui
   l.position = d.reference_points;
   l.normal = d.vertex_normals;
   l.area.assign(nv, 0.);
-  l.metric.assign(nv, Eigen::Matrix3d::Zero());
+  l.metric.assign(nv, Symmetric_matrix3());
   l.guidance.assign(nv, Guidance_direction());
   l.boundary.assign(nv, 0);
   boundary_tangent.assign(nv, {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
   std::vector<std::complex<double>> rosy(nv, {0., 0.});
-  std::vector<Tangent_frame> frames(nv);
-  for (std::size_t v = 0; v < nv; ++v) frames[v] = vertex_tangent_frame(l.normal[v]);
+  // Vertex frames are made where used, not stored (30 MB at 844k triangles,
+  // at the pipeline's peak).
   for (std::size_t f = 0; f < d.number_of_faces(); ++f) {
     if (d.degenerate[f]) continue;
     const Eigen::Matrix3d g = get(face_metric, d.faces[f]);
@@ -221,7 +221,7 @@ Hierarchy_level finest_level(const Domain& d, FaceMetricMap face_metric, FaceGui
       l.area[v] += a;
       l.metric[v] += a * transport_metric(g, d.unit_normals[f], l.normal[v]);
       const Eigen::Vector3d dir = rotation_between_normals(d.unit_normals[f], l.normal[v]) * gd.direction;
-      const Eigen::Vector2d u = frames[v].local(dir);
+      const Eigen::Vector2d u = vertex_tangent_frame(l.normal[v]).local(dir);
       if (u.norm() > 0. && gd.weight > 0.) rosy[v] += a * gd.weight * pow4(std::complex<double>(u.x(), u.y()) / u.norm());
     }
   }
@@ -229,20 +229,38 @@ Hierarchy_level finest_level(const Domain& d, FaceMetricMap face_metric, FaceGui
     if (l.area[v] > 0.) {
       l.metric[v] /= l.area[v];
       const double theta = std::arg(rosy[v]) / 4.;
-      l.guidance[v] = {frames[v].world(Eigen::Vector2d(std::cos(theta), std::sin(theta))), std::abs(rosy[v]) / l.area[v]};
+      l.guidance[v] = {vertex_tangent_frame(l.normal[v]).world(Eigen::Vector2d(std::cos(theta), std::sin(theta))),
+                       std::abs(rosy[v]) / l.area[v]};
     } else {
-      l.metric[v] = Eigen::Matrix3d::Identity() - l.normal[v] * l.normal[v].transpose();
+      l.metric[v] = Symmetric_matrix3(Eigen::Matrix3d(Eigen::Matrix3d::Identity() - l.normal[v] * l.normal[v].transpose()));
       l.area[v] = 1e-30;
     }
   }
-  // Adjacency from triangle edges; boundary edges and creases give the tangents
-  // the fields align to.
-  std::vector<std::vector<std::uint32_t>> adj(nv);
+  // Adjacency from the triangles around each vertex, sorted, straight into
+  // the CSR arrays (lists per vertex were 30 MB at 844k triangles).
+  std::vector<std::uint32_t> ring;
+  auto ring_of = [&](std::size_t v) {
+    ring.clear();
+    for (std::size_t i = d.vertex_face_offsets[v]; i < d.vertex_face_offsets[v + 1]; ++i)
+      for (std::uint32_t u : d.triangles[d.vertex_faces[i]])
+        if (u != v) ring.push_back(u);
+    std::sort(ring.begin(), ring.end());
+    ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+  };
+  l.offsets.assign(nv + 1, 0);
+  for (std::size_t v = 0; v < nv; ++v) {
+    ring_of(v);
+    l.offsets[v + 1] = l.offsets[v] + ring.size();
+  }
+  l.neighbours.resize(l.offsets[nv]);
+  for (std::size_t v = 0; v < nv; ++v) {
+    ring_of(v);
+    std::copy(ring.begin(), ring.end(), l.neighbours.begin() + std::ptrdiff_t(l.offsets[v]));
+  }
+  // Boundary edges and creases give the tangents the fields align to.
   for (std::size_t f = 0; f < d.number_of_faces(); ++f)
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t a = d.triangles[f][k], b = d.triangles[f][(k + 1) % 3];
-      adj[a].push_back(b);
-      adj[b].push_back(a);
       if (d.is_feature_edge(f, k)) {
         l.boundary[a] = l.boundary[b] = 1;
         Eigen::Vector3d t = d.reference_points[b] - d.reference_points[a];
@@ -256,10 +274,7 @@ Hierarchy_level finest_level(const Domain& d, FaceMetricMap face_metric, FaceGui
         }
       }
     }
-  set_adjacency(l, adj);
-  l.fine.reserve(nv);
   for (std::size_t v = 0; v < nv; ++v) {
-    l.fine.push_back({std::int64_t(v), -1});
     for (Eigen::Vector3d& t : boundary_tangent[v]) {
       t -= t.dot(l.normal[v]) * l.normal[v];
       if (t.squaredNorm() > 0.) t.normalize();

@@ -55,7 +55,7 @@ struct Integer_lattice {
   std::vector<Eigen::Vector3d> cross;        // combed, one g-unit vector per vertex
   std::vector<Eigen::Matrix<double, 3, 2>> basis;  // per vertex, the combed lattice's steps h o, h o_perp (world)
   std::vector<std::array<std::uint32_t, 2>> edge_vertices;
-  std::vector<int> rotation;
+  std::vector<std::int8_t> rotation;
   std::vector<Eigen::Vector2i> offset;
   std::vector<Eigen::Vector2d> continuous;   // t_ab before rounding
   std::vector<char> feature;                 // boundary or crease edge
@@ -106,7 +106,7 @@ struct Integer_lattice {
   /// extraction the offsets, the features and edge_between().
   void release_flow_data() {
     std::vector<Eigen::Vector2d>().swap(continuous);
-    std::vector<int>().swap(rotation);
+    std::vector<std::int8_t>().swap(rotation);
     std::vector<std::array<std::uint32_t, 3>>().swap(face_edges);
   }
 };
@@ -213,7 +213,7 @@ Integer_lattice build_integer_lattice(const Domain& d, const Hierarchy_level& fi
           seen[j] = 1;
           // R^k maps j's coordinates to i's; j's member c = -k makes it the identity.
           const int k = lattice_matching(fi, frame(j));
-          const Rosy_vertex rv = rosy_vertex(finest.normal[j], finest.metric[j]);
+          const Rosy_vertex rv = rosy_vertex(finest.normal[j], finest.metric[j].matrix());
           for (int c = 0; c < ((4 - k) % 4); ++c) cross[j] = quarter_turn(rv, cross[j]);
           L.basis[j] = lattice_frame(finest, j, cross[j], h).basis;
           queue.push_back(j);

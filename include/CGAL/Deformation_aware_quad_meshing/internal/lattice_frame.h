@@ -48,7 +48,7 @@ inline bool is_corner(const Boundary_tangents& t) { return is_line_corner(t[0], 
 
 /// The local lattice of vertex i of a level for its cross representative o.
 inline Lattice_frame lattice_frame(const Hierarchy_level& l, std::size_t i, const Eigen::Vector3d& o, double h) {
-  return Lattice_frame(l.position[i], l.normal[i], o, quarter_turn(rosy_vertex(l.normal[i], l.metric[i]), o), h);
+  return Lattice_frame(l.position[i], l.normal[i], o, quarter_turn(rosy_vertex(l.normal[i], l.metric[i].matrix()), o), h);
 }
 
 /// Lattice frames of a level: the local lattice of every vertex.

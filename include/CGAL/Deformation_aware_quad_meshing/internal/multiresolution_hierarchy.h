@@ -47,17 +47,39 @@ inline Guidance_direction merge_guidance(std::initializer_list<const Guidance_di
   return {frame.world(Eigen::Vector2d(std::cos(theta), std::sin(theta))), std::abs(z)};
 }
 
+/// A symmetric 3x3 matrix by its upper triangle. The levels' metrics are
+/// exactly symmetric (sums and quotients of symmetrized transports), so the
+/// full matrix comes back as the same numbers, in two thirds of the memory
+/// (20 MB less over the levels at 844k triangles).
+struct Symmetric_matrix3 {
+  double xx = 0., xy = 0., xz = 0., yy = 0., yz = 0., zz = 0.;
+
+  Symmetric_matrix3() = default;
+  explicit Symmetric_matrix3(const Eigen::Matrix3d& m)
+      : xx(m(0, 0)), xy(m(0, 1)), xz(m(0, 2)), yy(m(1, 1)), yz(m(1, 2)), zz(m(2, 2)) {}
+  Eigen::Matrix3d matrix() const { return (Eigen::Matrix3d() << xx, xy, xz, xy, yy, yz, xz, yz, zz).finished(); }
+  // Entrywise, as Eigen's operators on the full matrix.
+  Symmetric_matrix3& operator+=(const Eigen::Matrix3d& m) {
+    xx += m(0, 0); xy += m(0, 1); xz += m(0, 2); yy += m(1, 1); yz += m(1, 2); zz += m(2, 2);
+    return *this;
+  }
+  Symmetric_matrix3& operator/=(double s) {
+    xx /= s; xy /= s; xz /= s; yy /= s; yz /= s; zz /= s;
+    return *this;
+  }
+};
+
 /// One level of the hierarchy: vertices with position, normal, area, metric
 /// (world tangent tensor), guidance, and a symmetric adjacency in CSR form.
 struct Hierarchy_level {
   std::vector<Eigen::Vector3d> position, normal;
   std::vector<double> area;
-  std::vector<Eigen::Matrix3d> metric;
+  std::vector<Symmetric_matrix3> metric;
   std::vector<Guidance_direction> guidance;
   std::vector<char> boundary;
   std::vector<std::size_t> offsets;       // adjacency of vertex v: neighbours[offsets[v] .. offsets[v+1])
   std::vector<std::uint32_t> neighbours;
-  std::vector<std::array<std::int64_t, 2>> fine;  // the fine vertices this one merges (second = -1 if single)
+  std::vector<std::array<std::int64_t, 2>> fine;  // the fine vertices this one merges (second = -1 if single); empty on the finest level
   std::vector<std::vector<std::uint32_t>> colours;  // independent sets for parallel Gauss-Seidel
 
   std::size_t size() const { return position.size(); }
@@ -158,7 +180,8 @@ inline Hierarchy_level coarsen(const Hierarchy_level& f) {
     n = n.squaredNorm() > 0. ? Eigen::Vector3d(n.normalized()) : f.normal[i];
     l.normal.push_back(n);
     l.area.push_back(a);
-    l.metric.push_back(0.5 * (transport_metric(f.metric[i], f.normal[i], n) + transport_metric(f.metric[j], f.normal[j], n)));
+    l.metric.emplace_back(Eigen::Matrix3d(0.5 * (transport_metric(f.metric[i].matrix(), f.normal[i], n) +
+                                                 transport_metric(f.metric[j].matrix(), f.normal[j], n))));
     l.guidance.push_back(merge_guidance({&f.guidance[i], &f.guidance[j]}, {ai / a, aj / a}, n));
     l.boundary.push_back(f.boundary[i] || f.boundary[j]);
   }

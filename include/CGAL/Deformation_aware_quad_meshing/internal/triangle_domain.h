@@ -43,9 +43,19 @@ inline Eigen::Vector3d to_eigen(const P& p) {
 /// refined (at 844k triangles a second copy was 186 MB).
 struct Triangle_geometry {
   std::vector<std::array<std::uint32_t, 3>> triangles;
-  std::vector<std::array<std::int64_t, 3>> face_neighbours;  // across edge k (opposite vertex k+2), -1 on boundary
+  // Across edge k (opposite vertex k+2), -1 on boundary. 32 bits, as every
+  // face index here (check_index_range): 10 MB less at 844k triangles.
+  std::vector<std::array<std::int32_t, 3>> face_neighbours;
   std::vector<Eigen::Vector3d> reference_points;
-  std::vector<Tangent_frame> frames;      // reference face frames, e1 along edge ab
+  /// Reference face frame of face f, e1 along edge ab.
+  Tangent_frame frame(std::size_t f) const {
+    Tangent_frame t;
+    t.e1 = frame_axes[f][0];
+    t.n = frame_axes[f][1];
+    t.e2 = t.n.cross(t.e1);
+    return t;
+  }
+  const Eigen::Vector3d& frame_normal(std::size_t f) const { return frame_axes[f][1]; }
   std::vector<Eigen::Matrix2d> edge_inverse;  // [b-a c-a]^{-1} in the face frame (for the Jacobians only)
   std::vector<double> areas;
   std::vector<char> degenerate;           // reference face degenerate
@@ -58,7 +68,7 @@ struct Triangle_geometry {
   /// Edge k of face f is a boundary edge or a crease. A crease is reported
   /// from one of its two faces only, so that every edge counts once.
   bool is_feature_edge(std::size_t f, int k) const {
-    const std::int64_t g = face_neighbours[f][k];
+    const std::int32_t g = face_neighbours[f][k];
     if (g < 0) return true;
     return std::int64_t(f) < g && !degenerate[f] && !degenerate[std::size_t(g)] &&
            unit_normals[f].dot(unit_normals[std::size_t(g)]) < crease_cosine;
@@ -69,6 +79,11 @@ struct Triangle_geometry {
   double mesh_scale = 1.;                 // bounding-box diagonal of pose 0
   std::size_t number_of_degenerate = 0;
 
+  // (e1, n) of each face frame: every frame is made with e2 = n x e1
+  // (Tangent_frame::from_normal_and_tangent), so frame() rebuilds the same
+  // numbers from two thirds of the memory (20 MB less at 844k triangles).
+  std::vector<std::array<Eigen::Vector3d, 2>> frame_axes;
+
   std::size_t number_of_faces() const { return triangles.size(); }
   std::size_t number_of_vertices() const { return reference_points.size(); }
 
@@ -77,6 +92,7 @@ struct Triangle_geometry {
   /// refinement): the neighbour across edge (a, b) is the face with edge (b, a).
   Triangle_geometry(std::vector<Eigen::Vector3d> points, std::vector<std::array<std::uint32_t, 3>> soup)
       : triangles(std::move(soup)), reference_points(std::move(points)) {
+    check_index_range(reference_points.size(), triangles.size());
     build_vertex_faces();  // the neighbour search below walks them
     face_neighbours.assign(triangles.size(), {-1, -1, -1});
     for (std::size_t f = 0; f < triangles.size(); ++f)
@@ -86,7 +102,7 @@ struct Triangle_geometry {
           const std::uint32_t g = vertex_faces[i];
           const auto& t = triangles[g];
           const int j = t[0] == b ? 0 : t[1] == b ? 1 : 2;
-          if (g != f && t[(j + 1) % 3] == a) { face_neighbours[f][k] = g; break; }
+          if (g != f && t[(j + 1) % 3] == a) { face_neighbours[f][k] = std::int32_t(g); break; }
         }
       }
     build_geometry();
@@ -115,6 +131,12 @@ struct Triangle_geometry {
   }
 
 protected:
+  static void check_index_range(std::size_t vertices, std::size_t faces) {
+    if (vertices >= (std::size_t(1) << 31) || faces >= (std::size_t(1) << 31))
+      throw Input_error("the mesh has " + std::to_string(vertices) + " vertices and " + std::to_string(faces) +
+                        " faces: at most 2^31 - 1 of each are supported (32-bit indices)");
+  }
+
   /// Scale, frames and orientability from the triangles and the points.
   void build_geometry() {
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
@@ -137,7 +159,7 @@ protected:
 private:
   void build_frames() {
     const std::size_t nf = triangles.size();
-    frames.resize(nf);
+    frame_axes.assign(nf, {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ()});
     edge_inverse.resize(nf);
     areas.resize(nf);
     degenerate.assign(nf, 0);
@@ -154,9 +176,10 @@ private:
         continue;
       }
       unit_normals[f] = c.normalized();
-      frames[f] = Tangent_frame::from_normal_and_tangent(unit_normals[f], u);
+      const Tangent_frame frame = Tangent_frame::from_normal_and_tangent(unit_normals[f], u);
+      frame_axes[f] = {frame.e1, frame.n};
       Eigen::Matrix2d E;
-      E << frames[f].local(u), frames[f].local(w);
+      E << frame.local(u), frame.local(w);
       edge_inverse[f] = E.inverse();
       // Mean of unit normals, as for the poses (Pose_geometry), so both sides agree.
       for (int k = 0; k < 3; ++k) vertex_normals[triangles[f][k]] += unit_normals[f];
@@ -170,7 +193,8 @@ private:
       if (n.squaredNorm() == 0.) n = Eigen::Vector3d::UnitZ();
       Eigen::Vector3d u, w;
       edges(reference_points, f, u, w);
-      frames[f] = Tangent_frame::from_normal_and_tangent(n, u.squaredNorm() > w.squaredNorm() ? u : w);
+      const Tangent_frame frame = Tangent_frame::from_normal_and_tangent(n, u.squaredNorm() > w.squaredNorm() ? u : w);
+      frame_axes[f] = {frame.e1, frame.n};
     }
     for (auto& n : vertex_normals)
       n = n.squaredNorm() > 0. ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::UnitZ();
@@ -209,6 +233,7 @@ struct Triangle_domain : Triangle_geometry {
     reference_points.resize(vertices.size());
     for (std::size_t i = 0; i < vertices.size(); ++i) reference_points[get(vim, vertices[i])] = to_eigen(get(vpm, vertices[i]));
     auto fim = CGAL::get_initialized_face_index_map(mesh);
+    check_index_range(vertices.size(), CGAL::num_faces(mesh));
     faces.resize(CGAL::num_faces(mesh));
     triangles.resize(faces.size());
     for (auto f : CGAL::faces(mesh)) {
@@ -226,7 +251,7 @@ struct Triangle_domain : Triangle_geometry {
       auto h = CGAL::halfedge(f, mesh);
       for (int k = 0; k < 3; ++k, h = CGAL::next(h, mesh)) {
         auto g = CGAL::face(CGAL::opposite(h, mesh), mesh);
-        face_neighbours[fi][k] = g == boost::graph_traits<TriangleMesh>::null_face() ? -1 : std::int64_t(get(fim, g));
+        face_neighbours[fi][k] = g == boost::graph_traits<TriangleMesh>::null_face() ? -1 : std::int32_t(get(fim, g));
       }
     }
     build_vertex_faces();
@@ -249,7 +274,7 @@ double g_area(const Domain& d, FaceMetricMap face_metric_map) {
   double sum = 0.;
   for (std::size_t f = 0; f < d.number_of_faces(); ++f) {
     if (d.degenerate[f]) continue;
-    const double det = d.frames[f].local(Eigen::Matrix3d(get(face_metric_map, d.faces[f]))).determinant();
+    const double det = d.frame(f).local(Eigen::Matrix3d(get(face_metric_map, d.faces[f]))).determinant();
     sum += d.areas[f] * std::sqrt(std::max(det, 0.));
   }
   return sum;
