@@ -3,7 +3,6 @@
 #define CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTEGER_PARAMETRIZATION_H
 
 #include <CGAL/Deformation_aware_quad_meshing/position_field.h>
-#include <CGAL/Deformation_aware_quad_meshing/internal/grouped.h>
 
 #include <algorithm>
 #include <limits>
@@ -341,14 +340,9 @@ std::vector<Eigen::Vector3d> solve_positions_with_offsets(const Domain& d, const
                                                           int iterations = 200, double tolerance = 1e-8) {
   using Column3 = Eigen::Array3d;
   const std::size_t nv = d.number_of_vertices();
-  std::vector<std::size_t> offsets(nv + 1, 0);
-  for (const auto& ev : L.edge_vertices) { ++offsets[ev[0] + 1]; ++offsets[ev[1] + 1]; }
-  for (std::size_t v = 0; v < nv; ++v) offsets[v + 1] += offsets[v];
-  std::vector<std::uint32_t> neighbours(offsets.back());
-  {
-    std::vector<std::size_t> fill(offsets.begin(), offsets.end() - 1);
-    for (const auto& ev : L.edge_vertices) { neighbours[fill[ev[0]]++] = ev[1]; neighbours[fill[ev[1]]++] = ev[0]; }
-  }
+  const Grouped<std::uint32_t> neighbours(nv, [&](const auto& put) {
+    for (const auto& ev : L.edge_vertices) { put(ev[0], ev[1]); put(ev[1], ev[0]); }
+  });
   // Four vectors, not six: the right-hand side becomes the residual in place
   // and the preconditioned residual is recomputed where read (the same
   // numbers; 20 MB less at 844k triangles, at the pipeline's peak).
@@ -363,12 +357,12 @@ std::vector<Eigen::Vector3d> solve_positions_with_offsets(const Domain& d, const
     rhs[a] -= target;
     rhs[b] += target;
   }
-  auto diagonal = [&](std::size_t v) { return anchor + double(offsets[v + 1] - offsets[v]); };
+  auto diagonal = [&](std::size_t v) { return anchor + double(neighbours[v].size()); };
   auto preconditioned = [&](std::size_t v) -> Eigen::Vector3d { return r[v] / diagonal(v); };
   auto apply = [&](const std::vector<Eigen::Vector3d>& in, std::vector<Eigen::Vector3d>& out) {
     parallel_for_each_index(nv, 0, [&](std::size_t v) {
       Eigen::Vector3d s = diagonal(v) * in[v];
-      for (std::size_t k = offsets[v]; k < offsets[v + 1]; ++k) s -= in[neighbours[k]];
+      for (std::uint32_t u : neighbours[v]) s -= in[u];
       out[v] = s;
     });
   };
@@ -384,7 +378,7 @@ std::vector<Eigen::Vector3d> solve_positions_with_offsets(const Domain& d, const
   };
   const Column3 rhs_norm2 = dot(rhs, rhs);
   apply(x, Ap);
-  for (std::size_t v = 0; v < nv; ++v) r[v] = rhs[v] - Ap[v];
+  for (std::size_t v = 0; v < nv; ++v) r[v] -= Ap[v];  // the residual, in the right-hand side's place
   const Column3 threshold = (tolerance * tolerance * rhs_norm2).max(std::numeric_limits<double>::min());
   // A coordinate whose right-hand side is zero has the solution zero.
   for (int c = 0; c < 3; ++c)

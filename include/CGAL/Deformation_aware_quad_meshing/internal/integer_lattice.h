@@ -2,6 +2,7 @@
 #ifndef CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTERNAL_INTEGER_LATTICE_H
 #define CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTERNAL_INTEGER_LATTICE_H
 
+#include <CGAL/Deformation_aware_quad_meshing/internal/grouped.h>
 #include <CGAL/Deformation_aware_quad_meshing/internal/lattice_frame.h>
 
 #include <algorithm>
@@ -112,26 +113,13 @@ struct Integer_lattice {
 };
 
 /// The edges at each vertex, both ends, in edge order.
-struct Incident_edges {
-  std::vector<std::uint32_t> offsets, edges;
-  struct Range {
-    const std::uint32_t *first, *last;
-    const std::uint32_t* begin() const { return first; }
-    const std::uint32_t* end() const { return last; }
-  };
-  Range operator[](std::size_t v) const { return {edges.data() + offsets[v], edges.data() + offsets[v + 1]}; }
-};
+using Incident_edges = Grouped<std::uint32_t>;
 
 inline Incident_edges incident_edges(const std::vector<std::array<std::uint32_t, 2>>& edge_vertices, std::size_t nv) {
-  Incident_edges r;
-  r.offsets.assign(nv + 1, 0);
-  r.edges.resize(2 * edge_vertices.size());
-  for (const auto& ev : edge_vertices) { ++r.offsets[ev[0] + 1]; ++r.offsets[ev[1] + 1]; }
-  for (std::size_t v = 0; v < nv; ++v) r.offsets[v + 1] += r.offsets[v];
-  std::vector<std::uint32_t> fill(r.offsets.begin(), r.offsets.end() - 1);
-  for (std::uint32_t e = 0; e < edge_vertices.size(); ++e)
-    for (std::uint32_t v : edge_vertices[e]) r.edges[fill[v]++] = e;
-  return r;
+  return Incident_edges(nv, [&](const auto& put) {
+    for (std::uint32_t e = 0; e < edge_vertices.size(); ++e)
+      for (std::uint32_t v : edge_vertices[e]) put(v, e);
+  });
 }
 
 /// Rotation k (b's lattice coordinates -> a's = R^k) of the closest match of
