@@ -4,7 +4,8 @@ add_executable(daqm_tests test_jacobian_metric.cpp test_combiners.cpp test_pose_
   test_cross_field.cpp test_quad_mesh.cpp test_integer_parametrization.cpp test_quad_cleanup.cpp test_evaluation.cpp)
 target_link_libraries(daqm_tests PRIVATE Deformation_aware_quad_meshing GTest::gtest_main)
 # The shared pose sets live beside the checkout; tests skip cleanly without them.
-target_compile_definitions(daqm_tests PRIVATE DAQM_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+target_compile_definitions(daqm_tests PRIVATE DAQM_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+                                             DAQM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(GoogleTest)
 gtest_discover_tests(daqm_tests DISCOVERY_TIMEOUT 60)
 

@@ -1,7 +1,13 @@
 // Pose set input: every bad input gets a clear error or the documented handling.
 #include "test_meshes.h"
 
+#include "../fuzz/harnesses.h"
+
+#include <CGAL/IO/OFF.h>
+#include <CGAL/IO/PLY.h>
+
 #include <fstream>
+#include <random>
 
 using namespace daqm_test;
 
@@ -50,7 +56,7 @@ TEST(PoseInput, ReadsFilesFoldersAndLists) {
   const Poses from_list = DAQM::read_pose_set({(dir.path / "list.txt").string()});
   EXPECT_EQ(from_list.pose_name(0), (dir.path / "set/0001.obj").string());
   EXPECT_EQ(from_list.reference_mesh().number_of_faces(), 2u);
-  // PLY and OFF through CGAL::IO as well.
+  // PLY and OFF through DAQM's own readers (mesh_file_reader.h).
   const std::string off = dir.file("p.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n");
   EXPECT_EQ(DAQM::read_pose_set({off, a}).number_of_poses(), 2u);
 }
@@ -81,7 +87,7 @@ TEST(PoseInput, ErrorsNameTheFilePoseFaceOrVertex) {
     out.close();
     e = error_of({ply});
     EXPECT_NE(e.find("reference pose 0"), std::string::npos) << e;
-    EXPECT_NE(e.find("vertex 2 has a non-finite coordinate"), std::string::npos) << e;
+    EXPECT_NE(e.find("property y of vertex 2 is not finite"), std::string::npos) << e;
   }
   {
     Poses p(make_plane(1));
@@ -257,4 +263,133 @@ TEST(PoseInput, FileSequenceStreamsTheSameMetricAsTheInMemorySet) {
     EXPECT_NE(std::string(e.what()).find("pose 2"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("0002.obj"), std::string::npos) << e.what();
   }
+}
+
+namespace {
+
+// A mesh with coordinates that need all 17 digits and vertices out of order.
+Mesh irregular_mesh() {
+  Mesh m = make_sphere(1., 2);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-1e-3, 1e-3);
+  for (Vertex v : m.vertices()) m.point(v) = Point(m.point(v).x() + jitter(rng), m.point(v).y() / 3., m.point(v).z() + 1e5);
+  return m;
+}
+
+void expect_soup_is_mesh(const DAQM::internal::Polygon_soup<Point>& soup, const Mesh& m, const std::string& what) {
+  ASSERT_EQ(soup.points.size(), m.number_of_vertices()) << what;
+  for (Vertex v : m.vertices()) ASSERT_EQ(soup.points[std::size_t(v)], m.point(v)) << what << " vertex " << v;
+  ASSERT_EQ(soup.faces.size(), m.number_of_faces()) << what;
+  for (Face f : m.faces()) {
+    std::vector<std::size_t> corners;
+    for (Vertex v : vertices_around_face(m.halfedge(f), m)) corners.push_back(std::size_t(v));
+    ASSERT_EQ(soup.faces[std::size_t(f)], corners) << what << " face " << f;
+  }
+}
+
+std::string soup_error(const std::string& file) {
+  try {
+    DAQM::internal::read_soup<Point>(file, "reference pose 0");
+  } catch (const DAQM::Input_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+} // namespace
+
+TEST(PoseInput, OffAndPlyFilesReadBackWhatCgalWritesBitForBit) {
+  Temp_dir dir("mesh_files");
+  const Mesh m = irregular_mesh();
+  const std::string off = (dir.path / "m.off").string(), ascii = (dir.path / "a.ply").string(),
+                    binary = (dir.path / "b.ply").string();
+  ASSERT_TRUE(CGAL::IO::write_OFF(off, m, CGAL::parameters::stream_precision(17)));
+  ASSERT_TRUE(CGAL::IO::write_PLY(ascii, m, CGAL::parameters::stream_precision(17).use_binary_mode(false)));
+  ASSERT_TRUE(CGAL::IO::write_PLY(binary, m, CGAL::parameters::use_binary_mode(true)));
+  for (const std::string& file : {off, ascii, binary}) expect_soup_is_mesh(DAQM::internal::read_soup<Point>(file, "pose"), m, file);
+
+  // Big-endian binary, float coordinates and a uchar/uint index list, with an
+  // element the reader skips (a list of its own) between vertices and faces.
+  std::string big = "ply\nformat binary_big_endian 1.0\ncomment made by hand\nelement vertex 3\nproperty float x\n"
+                    "property float y\nproperty float z\nelement edge 1\nproperty list uchar int ends\n"
+                    "element face 1\nproperty list uchar uint vertex_indices\nproperty double quality\nend_header\n";
+  auto put = [&big](const void* value, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(value);
+    for (std::size_t k = n; k-- > 0;) big.push_back(char(b[k]));  // this machine is little-endian
+  };
+  for (float x : {0.f, 0.f, 0.f, 1.5f, 0.f, 0.f, 0.f, 2.25f, -1.f}) put(&x, 4);
+  const unsigned char two = 2, three = 3;
+  put(&two, 1);
+  for (std::int32_t i : {0, 1}) put(&i, 4);
+  put(&three, 1);
+  for (std::uint32_t i : {0u, 1u, 2u}) put(&i, 4);
+  const double quality = 0.75;
+  put(&quality, 8);
+  const std::string big_file = dir.file("big.ply", big);
+  const auto soup = DAQM::internal::read_soup<Point>(big_file, "pose");
+  ASSERT_EQ(soup.points.size(), 3u);
+  EXPECT_EQ(soup.points[1], Point(1.5, 0., 0.));
+  EXPECT_EQ(soup.points[2], Point(0., 2.25, -1.));
+  EXPECT_EQ(soup.faces, (std::vector<std::vector<std::size_t>>{{0, 1, 2}}));
+  const auto file = DAQM::internal::Ply_reader::read(DAQM::internal::read_whole_file(big_file, "big"), "big");
+  EXPECT_EQ(file.face_scalars.at("quality"), std::vector<double>{0.75});
+
+  // OFF forms: counts on the header line, comments, colours after the values.
+  const auto colours = DAQM::internal::read_soup<Point>(
+      dir.file("c.off", "COFF 3 1 0 # a triangle\n0 0 0 255 0 0 255\n\n1 0 0 0 255 0 255\n0 1 0 0 0 255 255\n3 0 1 2 9 9 9\n"),
+      "pose");
+  EXPECT_EQ(colours.points[1], Point(1, 0, 0));
+  EXPECT_EQ(colours.faces, (std::vector<std::vector<std::size_t>>{{0, 1, 2}}));
+}
+
+TEST(PoseInput, MalformedOffAndPlyFilesAreRefusedWithTheLine) {
+  Temp_dir dir("bad_mesh_files");
+  const std::string ply_head = "ply\nformat ascii 1.0\n";
+  const std::pair<std::string, std::string> cases[] = {
+      // CGAL 5.5's PLY reader reads past an empty vector here.
+      {dir.file("property_first.ply", ply_head + "property float x\nend_header\n"), "line 3: a property before any element"},
+      // ... and casts this face size to an unsigned count.
+      {dir.file("negative.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n-1 0 1 2\n"), "line 6: cannot read the vertex count of face 0"},
+      {dir.file("huge.off", "OFF\n999999999 1 0\n0 0 0\n"), "line 2: the vertex count is 999999999 (at most"},
+      {dir.file("short.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n"), "the file ends after 2 of 3 vertices"},
+      {dir.file("index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n"), "line 6: a vertex index of face 0 is 3 (at most 2 here)"},
+      {dir.file("nan.off", "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n"), "line 4: a coordinate of vertex 1 is not finite"},
+      {dir.file("binary.off", "OFF BINARY\n"), "binary OFF is not read"},
+      {dir.file("huge.ply", ply_head + "element vertex 4000000000\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n"),
+       "line 3: the count of element vertex is 4000000000"},
+      {dir.file("no_end.ply", ply_head + "element vertex 1\n"), "no end_header"},
+      {dir.file("type.ply", ply_head + "element vertex 1\nproperty quad x\nend_header\n"), "line 4: unknown property type 'quad'"},
+      {dir.file("no_z.ply", ply_head + "element vertex 1\nproperty float x\nproperty float y\nend_header\n0 0\n"), "lacks an x, y or z"},
+      {dir.file("cut.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty double x\nproperty double y\n"
+                           "property double z\nend_header\n\1\2\3"),
+       "the file ends before property x of vertex 0 (binary data cut short)"},
+      {dir.file("list.ply", ply_head + "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                                       "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 -2\n"),
+       "line 13: a vertex index of face 0 is -2"},
+  };
+  for (const auto& [file, expected] : cases) {
+    const std::string e = soup_error(file);
+    EXPECT_NE(e.find(expected), std::string::npos) << file << ": " << e;
+    EXPECT_NE(e.find(file), std::string::npos) << e;
+  }
+}
+
+TEST(Fuzz, EveryInputAFuzzerKeptOrCrashedOnIsAcceptedOrRefusedCleanly) {
+  // The seeds and the inputs that once crashed (fuzz/regressions), through
+  // the same harnesses as the fuzzer: each returns, or the test aborts.
+  std::size_t inputs = 0, crashes = 0;
+  for (const char* kind : {"corpus", "regressions"}) {
+    const fs::path root = fs::path(DAQM_SOURCE_DIR) / "fuzz" / kind;
+    for (const auto& [name, harness] : daqm_fuzz::harnesses()) {
+      if (!fs::is_directory(root / name)) continue;
+      for (const auto& entry : fs::directory_iterator(root / name)) {
+        const std::string bytes = DAQM::internal::read_whole_file(entry.path().string(), entry.path().string());
+        harness(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+        ++inputs;
+        crashes += std::string(kind) == "regressions";
+      }
+    }
+  }
+  EXPECT_GE(inputs, 10u);
+  EXPECT_GE(crashes, 3u);
 }

@@ -91,27 +91,39 @@ void write_vertex_scalar_ply(const std::string& file, CGAL::Surface_mesh<Point> 
 template <typename Point>
 void read_field_ply(const std::string& file, CGAL::Surface_mesh<Point>& mesh) {
   using F = typename CGAL::Surface_mesh<Point>::Face_index;
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw Input_error(file + ": cannot be opened");
+  // DAQM's own PLY reader (internal/mesh_file_reader.h says why).
+  const internal::Mesh_file m = internal::Ply_reader::read(internal::read_whole_file(file, file), file);
   mesh.clear();
-  if (!CGAL::IO::read_PLY(in, mesh)) throw Input_error(file + ": not a readable PLY mesh");
+  using V = typename CGAL::Surface_mesh<Point>::Vertex_index;
+  for (const auto& p : m.points) mesh.add_vertex(Point(p[0], p[1], p[2]));
+  std::vector<V> corners;
+  for (std::size_t f = 0; f < m.faces.size(); ++f) {
+    corners.clear();
+    for (std::size_t v : m.faces[f]) corners.push_back(V(typename CGAL::Surface_mesh<Point>::size_type(v)));
+    std::vector<V> sorted = corners;
+    std::sort(sorted.begin(), sorted.end());
+    if (corners.size() < 3 || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end() ||
+        mesh.add_face(corners) == mesh.null_face())
+      throw Input_error(file + ": face " + std::to_string(f) + " is not a valid face of a manifold oriented mesh");
+  }
   const auto& tn = internal::tensor_property_names();
   const auto& gn = internal::guidance_property_names();
-  std::array<typename CGAL::Surface_mesh<Point>::template Property_map<F, double>, 10> maps;
+  std::array<const std::vector<double>*, 10> maps;
   for (int k = 0; k < 10; ++k) {
-    const std::string name = std::string("f:") + (k < 6 ? tn[k] : gn[k - 6]);
-    bool found = false;
-    std::tie(maps[k], found) = mesh.template property_map<F, double>(name);
-    if (!found) throw Input_error(file + ": face property " + name.substr(2) + " missing: not a DAQM field file");
+    const std::string name = k < 6 ? tn[k] : gn[k - 6];
+    const auto found = m.face_scalars.find(name);
+    if (found == m.face_scalars.end()) throw Input_error(file + ": face property " + name + " missing: not a DAQM field file");
+    maps[k] = &found->second;
   }
   auto metric = mesh.template add_property_map<F, Eigen::Matrix3d>("f:metric", Eigen::Matrix3d::Zero()).first;
   auto guidance = mesh.template add_property_map<F, Guidance_direction>("f:guidance").first;
   const int idx[6][2] = {{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}};
   for (F f : mesh.faces()) {
     Eigen::Matrix3d g;
-    for (int k = 0; k < 6; ++k) g(idx[k][0], idx[k][1]) = g(idx[k][1], idx[k][0]) = maps[k][f];
+    const std::size_t i = std::size_t(f);
+    for (int k = 0; k < 6; ++k) g(idx[k][0], idx[k][1]) = g(idx[k][1], idx[k][0]) = (*maps[k])[i];
     metric[f] = g;
-    guidance[f] = Guidance_direction{Eigen::Vector3d(maps[6][f], maps[7][f], maps[8][f]), maps[9][f]};
+    guidance[f] = Guidance_direction{Eigen::Vector3d((*maps[6])[i], (*maps[7])[i], (*maps[8])[i]), (*maps[9])[i]};
   }
 }
 

@@ -6,6 +6,7 @@
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Deformation_aware_quad_meshing/input_error.h>
+#include <CGAL/Deformation_aware_quad_meshing/internal/mesh_file_reader.h>
 #include <CGAL/Deformation_aware_quad_meshing/internal/obj_pose_reader.h>
 #include <CGAL/Deformation_aware_quad_meshing/internal/parallel.h>
 
@@ -116,23 +117,34 @@ template <typename Point>
 Polygon_soup<Point> read_soup(const std::string& file, const std::string& what) {
   Polygon_soup<Point> soup;
   require_file(file, what);
-  bool ok = false;
-  try {
-    ok = CGAL::IO::read_polygon_soup(file, soup.points, soup.faces);
-  } catch (const std::exception& e) {
-    throw Input_error(what + " (" + file + "): cannot be read: " + e.what());
-  }
-  if (!ok) {
-    // The text readers stop at "nan" or "inf"; say so rather than "malformed".
-    std::ifstream in(file);
-    std::string line;
-    for (std::size_t n = 1; std::getline(in, line); ++n) {
-      std::string lower(line);
-      std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-      if (lower.find("nan") != std::string::npos || lower.find("inf") != std::string::npos)
-        throw Input_error(what + " (" + file + "): line " + std::to_string(n) + " has a non-finite coordinate: " + line);
+  const std::string extension = lowercase_extension(file);
+  if (extension == ".off" || extension == ".ply") {
+    // DAQM's own readers (internal/mesh_file_reader.h says why).
+    const std::string where = what + " (" + file + ")";
+    const std::string text = read_whole_file(file, where);
+    Mesh_file m = extension == ".off" ? read_off(text, where) : Ply_reader::read(text, where);
+    soup.points.reserve(m.points.size());
+    for (const auto& p : m.points) soup.points.emplace_back(p[0], p[1], p[2]);
+    soup.faces = std::move(m.faces);
+  } else {
+    bool ok = false;
+    try {
+      ok = CGAL::IO::read_polygon_soup(file, soup.points, soup.faces);
+    } catch (const std::exception& e) {
+      throw Input_error(what + " (" + file + "): cannot be read: " + e.what());
     }
-    throw Input_error(what + " (" + file + "): cannot be read as OFF, OBJ or PLY (unknown extension or malformed file)");
+    if (!ok) {
+      // The text readers stop at "nan" or "inf"; say so rather than "malformed".
+      std::ifstream in(file);
+      std::string line;
+      for (std::size_t n = 1; std::getline(in, line); ++n) {
+        std::string lower(line);
+        std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+        if (lower.find("nan") != std::string::npos || lower.find("inf") != std::string::npos)
+          throw Input_error(what + " (" + file + "): line " + std::to_string(n) + " has a non-finite coordinate: " + line);
+      }
+      throw Input_error(what + " (" + file + "): cannot be read as OFF, OBJ or PLY (unknown extension or malformed file)");
+    }
   }
   if (soup.faces.empty()) throw Input_error(what + " (" + file + "): contains no faces");
   const std::size_t v = first_non_finite(soup.points);

@@ -3,13 +3,13 @@
 #define CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTERNAL_OBJ_POSE_READER_H
 
 #include <CGAL/Deformation_aware_quad_meshing/input_error.h>
+#include <CGAL/Deformation_aware_quad_meshing/internal/mesh_file_reader.h>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <system_error>
@@ -35,16 +35,7 @@ public:
   template <typename Point>
   static void read(const std::string& file, std::size_t vertices, const std::vector<std::vector<std::size_t>>& faces,
                    const std::string& where, const std::string& reference, std::vector<Point>& points) {
-    std::string text;
-    {
-      std::ifstream in(file, std::ios::binary);
-      if (!in) throw Input_error(where + ": cannot be opened");
-      in.seekg(0, std::ios::end);
-      text.resize(std::size_t(in.tellg()));
-      in.seekg(0, std::ios::beg);
-      in.read(text.data(), std::streamsize(text.size()));
-      if (!in) throw Input_error(where + ": cannot be read");
-    }
+    const std::string text = read_whole_file(file, where);
     points.clear();
     points.reserve(vertices);
     std::size_t f = 0, line = 1;
