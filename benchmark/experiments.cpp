@@ -64,8 +64,7 @@ bool run_peer(const daqm_bench::Peer_remesher& p, const DAQM::Pose_set<>& poses,
   try {
     r.evaluation = DAQM::evaluate_quad_mesh(
         poses.reference_mesh(), poses, quad,
-        DAQM::parameters::store_vertex_distances(true, DAQM::parameters::number_of_threads(threads,
-        DAQM::parameters::maximum_embedding_distance(0.05))));
+        DAQM::parameters::store_vertex_distances(true).number_of_threads(threads).maximum_embedding_distance(0.05));
   } catch (const DAQM::Input_error& e) {
     std::fprintf(stderr, "%s: not evaluated: %s\n", p.name, e.what());
     return false;
@@ -144,7 +143,7 @@ void run_set(const Options& o, const std::string& set, std::ofstream& summary) {
           DAQM::parameters::number_of_threads(o.threads)))))));
       r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
       r.evaluation = DAQM::evaluate_quad_mesh(ref, poses, quad, q.embedding,
-                                              DAQM::parameters::store_vertex_distances(true, DAQM::parameters::number_of_threads(o.threads)));
+                                              DAQM::parameters::store_vertex_distances(true).number_of_threads(o.threads));
       CGAL::IO::write_polygon_mesh((dir / (set + "-" + combine + "-" + metric + ".obj")).string(), quad,
                                    CGAL::parameters::stream_precision(17));
       // The same mesh in the last pose, to render beside the other methods (Fig. 8, right).

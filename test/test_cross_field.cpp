@@ -158,7 +158,7 @@ TEST(CrossField, SameFieldForAnyThreadCount) {
   std::vector<std::vector<Eigen::Vector3d>> out;
   for (int threads : {1, 2, 1}) {
     DAQM::compute_cross_field(mesh, maps.metric, maps.guidance, maps.cross,
-                              DAQM::parameters::number_of_threads(threads, CGAL::parameters::random_seed(3)));
+                              DAQM::parameters::number_of_threads(threads).random_seed(3));
     out.emplace_back();
     for (Vertex v : mesh.vertices()) out.back().push_back(maps.cross[v]);
   }

@@ -148,3 +148,37 @@ TEST(FieldFile, RoundTripsMetricAndGuidance) {
   }
   std::filesystem::remove(file);
 }
+
+TEST(NamedParameters, ChainsMixTheirOwnAndCgalsParametersAndGiveWhatNestingGives) {
+  namespace P = DAQM::parameters;
+  using DAQM::internal::choose;
+  const auto chain = P::number_of_output_faces(300.).random_seed(3u).number_of_threads(1).extremal_combiner(
+      DAQM::Reference_combiner()).number_of_threads(2);
+  EXPECT_EQ(choose(chain, DAQM::internal_np::number_of_output_faces_t{}, 0.), 300.);
+  EXPECT_EQ(choose(chain, DAQM::internal_np::number_of_threads_t{}, 0), 2) << "the last value of a tag wins";
+  EXPECT_EQ(CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(chain, CGAL::internal_np::random_seed), 0u), 3u);
+  EXPECT_TRUE((CGAL::parameters::is_default_parameter<decltype(chain), CGAL::internal_np::verbose_t>::value));
+  EXPECT_FALSE((CGAL::parameters::is_default_parameter<decltype(chain), DAQM::internal_np::number_of_threads_t>::value));
+
+  // The pipeline reads a chain that starts with a CGAL parameter and has one
+  // in the middle as it reads the same values nested.
+  Poses poses = DAQM::make_arm_poses(3);
+  Mesh& mesh = poses.reference_mesh();
+  Mesh chained, nested;
+  DAQM::quadrangulate_poses(mesh, poses, chained,
+                            P::vertex_point_map(mesh.points()).number_of_output_faces(400.).random_seed(2u).crease_angle(
+                                30.).number_of_threads(2));
+  DAQM::quadrangulate_poses(mesh, poses, nested,
+                            P::number_of_output_faces(400., P::crease_angle(30., P::number_of_threads(
+                                2, CGAL::parameters::vertex_point_map(mesh.points()).random_seed(2u)))));
+  ASSERT_GT(chained.number_of_faces(), 0u);
+  ASSERT_EQ(chained.number_of_vertices(), nested.number_of_vertices());
+  ASSERT_EQ(chained.number_of_faces(), nested.number_of_faces());
+  for (auto v : chained.vertices()) EXPECT_EQ(chained.point(v), nested.point(v)) << "vertex " << std::size_t(v);
+  Mesh unseeded;
+  DAQM::quadrangulate_poses(mesh, poses, unseeded, P::number_of_output_faces(400.).crease_angle(30.));
+  bool same = unseeded.number_of_vertices() == chained.number_of_vertices();
+  for (auto v : unseeded.vertices())
+    if (same) same = unseeded.point(v) == chained.point(v);
+  EXPECT_FALSE(same) << "random_seed in the chain was not read";
+}

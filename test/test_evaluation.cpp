@@ -180,10 +180,11 @@ DAQM::Quad_mesh_evaluation shape_metric_mesh(const Poses& poses, const char* com
   Mesh quad;
   const auto q = DAQM::quadrangulate_poses(
       poses.reference_mesh(), poses, quad,
-      DAQM::parameters::pose_metric(DAQM::Any_pose_metric("shape"),
-      DAQM::parameters::extremal_combiner(DAQM::Any_combiner(combine),
-      DAQM::parameters::number_of_output_faces(faces, DAQM::parameters::face_count_tolerance(0.01,
-      DAQM::parameters::crease_angle(crease))))));
+      DAQM::parameters::pose_metric(DAQM::Any_pose_metric("shape"))
+          .extremal_combiner(DAQM::Any_combiner(combine))
+          .number_of_output_faces(faces)
+          .face_count_tolerance(0.01)
+          .crease_angle(crease));
   return DAQM::evaluate_quad_mesh(poses.reference_mesh(), poses, quad, q.embedding,
                                   DAQM::parameters::hausdorff_error_bound(error_bound));
 }
@@ -275,7 +276,7 @@ TEST(Evaluation, CreasesKeepTheEdgesOfABox) {
   for (int crease = 0; crease < 2; ++crease) {
     Mesh quad;
     const auto q = DAQM::quadrangulate_poses(box.reference_mesh(), box, quad,
-                                             DAQM::parameters::number_of_output_faces(2000, DAQM::parameters::crease_angle(crease ? 60. : 0.)));
+                                             DAQM::parameters::number_of_output_faces(2000).crease_angle(crease ? 60. : 0.));
     // A mesh that fits the box exactly is the slow case of the bounded-error
     // Hausdorff distance: 1e-3 of the diagonal is plenty here.
     hausdorff[crease] = DAQM::evaluate_quad_mesh(box.reference_mesh(), box, quad, q.embedding,

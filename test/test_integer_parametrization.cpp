@@ -203,7 +203,7 @@ TEST(IntegerParametrization, SharedSetsHaveNoPositionSingularityAndFewIrregularV
     Mesh quad;
     const auto r = DAQM::quadrangulate_poses(
         poses.reference_mesh(), poses, quad,
-        DAQM::parameters::number_of_output_faces(3000., DAQM::parameters::extremal_combiner(DAQM::Reference_combiner())));
+        DAQM::parameters::number_of_output_faces(3000.).extremal_combiner(DAQM::Reference_combiner()));
     const auto& ip = r.report.integer_parametrization;
     EXPECT_EQ(ip.position_singularities_after, 0u) << set << " (before: " << ip.position_singularities_before << ")";
     // Nearly every singular point sits on a corner of its face, where the
@@ -226,10 +226,10 @@ TEST(CrossField, SalientGuidanceAddsAtMostHalfTheSingularitiesOfNoGuidance) {
     std::size_t count[2];
     for (int guided = 0; guided < 2; ++guided) {
       Mesh quad;
-      const auto common = DAQM::parameters::number_of_output_faces(3000., DAQM::parameters::extremal_combiner(DAQM::Reference_combiner()));
+      const auto common = DAQM::parameters::number_of_output_faces(3000.).extremal_combiner(DAQM::Reference_combiner());
       const auto r = guided ? DAQM::quadrangulate_poses(poses.reference_mesh(), poses, quad, common)
                             : DAQM::quadrangulate_poses(poses.reference_mesh(), poses, quad,
-                                                        DAQM::parameters::orientation_guidance(DAQM::No_guidance(), common));
+                                                        common.orientation_guidance(DAQM::No_guidance()));
       count[guided] = r.report.cross_field.singularities.size();
     }
     EXPECT_LE(double(count[1]), 1.5 * double(count[0]) + 2.) << set << ": curvature " << count[1] << ", none " << count[0];

@@ -287,15 +287,6 @@ void expect_soup_is_mesh(const DAQM::internal::Polygon_soup<Point>& soup, const 
   }
 }
 
-std::string soup_error(const std::string& file) {
-  try {
-    DAQM::internal::read_soup<Point>(file, "reference pose 0");
-  } catch (const DAQM::Input_error& e) {
-    return e.what();
-  }
-  return "";
-}
-
 } // namespace
 
 TEST(PoseInput, OffAndPlyFilesReadBackWhatCgalWritesBitForBit) {
@@ -368,7 +359,7 @@ TEST(PoseInput, MalformedOffAndPlyFilesAreRefusedWithTheLine) {
        "line 13: a vertex index of face 0 is -2"},
   };
   for (const auto& [file, expected] : cases) {
-    const std::string e = soup_error(file);
+    const std::string e = error_of({file});
     EXPECT_NE(e.find(expected), std::string::npos) << file << ": " << e;
     EXPECT_NE(e.find(file), std::string::npos) << e;
   }

@@ -120,8 +120,8 @@ TEST(QuadCleanup, FixedBoundaryAndTopologyOnSharedSets) {
   for (const std::string& set : shared_sets_present(dir, {"cheburashka", "samba"})) {
     const Poses poses = DAQM::read_pose_set({dir + "/" + set + "/0000.obj"});
     Mesh raw, clean;
-    const auto common = DAQM::parameters::number_of_output_faces(3000., DAQM::parameters::extremal_combiner(DAQM::Reference_combiner()));
-    DAQM::quadrangulate_poses(poses.reference_mesh(), poses, raw, DAQM::parameters::quad_cleanup(false, common));
+    const auto common = DAQM::parameters::number_of_output_faces(3000.).extremal_combiner(DAQM::Reference_combiner());
+    DAQM::quadrangulate_poses(poses.reference_mesh(), poses, raw, common.quad_cleanup(false));
     const auto r = DAQM::quadrangulate_poses(poses.reference_mesh(), poses, clean, common);
     EXPECT_FALSE(r.report.cleanup.reverted) << set;
     EXPECT_LT(r.report.cleanup.valence_energy_after, r.report.cleanup.valence_energy_before) << set;

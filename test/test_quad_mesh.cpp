@@ -40,7 +40,7 @@ std::optional<Poses> shared_pose_zero(const std::string& set) {
 DAQM::Quadrangulation<Mesh> quality_run_mesh(const Poses& poses, Mesh& quad) {
   auto r = DAQM::quadrangulate_poses(
       poses.reference_mesh(), poses, quad,
-      DAQM::parameters::number_of_output_faces(4000., DAQM::parameters::extremal_combiner(DAQM::Reference_combiner())));
+      DAQM::parameters::number_of_output_faces(4000.).extremal_combiner(DAQM::Reference_combiner()));
   EXPECT_TRUE(topology(quad).valid);
   return r;
 }
@@ -239,7 +239,7 @@ TEST(QuadMesh, SharedPoseSetsGiveValidQuadMeshesInEveryPose) {
       Mesh quad;
       const auto common = DAQM::parameters::number_of_output_faces(3000.);
       const auto r = combine == 0
-                         ? DAQM::quadrangulate_poses(ref, poses, quad, DAQM::parameters::extremal_combiner(DAQM::Reference_combiner(), common))
+                         ? DAQM::quadrangulate_poses(ref, poses, quad, common.extremal_combiner(DAQM::Reference_combiner()))
                          : DAQM::quadrangulate_poses(ref, poses, quad, common);
       const Topology t = topology(quad);
       const std::string what = set + (combine ? " max" : " reference");

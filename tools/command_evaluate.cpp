@@ -43,11 +43,11 @@ void run_evaluate(const Evaluate_options& o) {
   Progress_line progress(!o.quiet);
   const DAQM::Quad_mesh_evaluation e = DAQM::evaluate_quad_mesh(
       poses.reference_mesh(), poses, quad,
-      DAQM::parameters::maximum_embedding_distance(o.max_distance,
-      DAQM::parameters::hausdorff_error_bound(o.error_bound,
-      DAQM::parameters::store_vertex_distances(!o.colors.empty(),
-      DAQM::parameters::number_of_threads(o.threads,
-      DAQM::parameters::progress_callback(DAQM::Progress_callback(std::ref(progress))))))));
+      DAQM::parameters::maximum_embedding_distance(o.max_distance)
+          .hausdorff_error_bound(o.error_bound)
+          .store_vertex_distances(!o.colors.empty())
+          .number_of_threads(o.threads)
+          .progress_callback(DAQM::Progress_callback(std::ref(progress))));
   progress.finish();
   const std::vector<std::string> files = pose_files(poses);
 

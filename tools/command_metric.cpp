@@ -56,9 +56,9 @@ void run_metric(const Metric_options& o, PoseRange& poses, Clock::time_point t0)
   const DAQM::Any_guidance guidance(o.guidance);
   DAQM::Any_combiner combiner(o.combine, o.conservative, o.blend);
   Progress_line progress(!o.quiet);
-  const auto np = DAQM::parameters::number_of_threads(
-      o.threads, DAQM::parameters::progress_callback(DAQM::Progress_callback(std::ref(progress)),
-                 DAQM::parameters::guidance_salient_threshold(o.salient)));
+  const auto np = DAQM::parameters::number_of_threads(o.threads)
+                      .progress_callback(DAQM::Progress_callback(std::ref(progress)))
+                      .guidance_salient_threshold(o.salient);
 
   DAQM::Reference_combiner reference;
   DAQM::compute_deformation_metric(mesh, poses, metric, reference, DAQM::No_guidance(), metric_map, guidance_map, np);

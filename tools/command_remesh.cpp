@@ -60,8 +60,8 @@ void run_remesh(const Remesh_options& o) {
   if (o.evaluate) {
     Progress_line evaluation_progress(!o.quiet);
     evaluation = DAQM::evaluate_quad_mesh(ref, poses, quad, result.embedding,
-                                          DAQM::parameters::number_of_threads(o.threads,
-                                          DAQM::parameters::progress_callback(DAQM::Progress_callback(std::ref(evaluation_progress)))));
+                                          DAQM::parameters::number_of_threads(o.threads).progress_callback(
+                                              DAQM::Progress_callback(std::ref(evaluation_progress))));
   }
   const double evaluation_s = std::chrono::duration<double>(Clock::now() - t0).count() - total_s;
   if (!o.report.empty()) {

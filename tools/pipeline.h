@@ -18,20 +18,21 @@ auto run_pipeline(const Pipeline_options& o, const Mesh& reference, const PoseRa
   namespace DAQM = CGAL::Deformation_aware_quad_meshing;
   return DAQM::quadrangulate_poses(
       reference, poses, quad,
-      DAQM::parameters::pose_metric(DAQM::Any_pose_metric(o.metric),
-      DAQM::parameters::extremal_combiner(DAQM::Any_combiner(o.combine),
-      DAQM::parameters::orientation_guidance(DAQM::Any_guidance(o.guidance),
-      DAQM::parameters::number_of_output_faces(o.faces,
-      DAQM::parameters::quad_dominant(quad_dominant,
-      DAQM::parameters::store_fields(store_fields,
-      DAQM::parameters::crease_angle(o.crease,
-      DAQM::parameters::guidance_salient_threshold(o.salient,
-      DAQM::parameters::guidance_weight(o.guidance_weight,
-      DAQM::parameters::quad_cleanup(!o.no_cleanup,
-      DAQM::parameters::relaxation_iterations(o.relax,
-      DAQM::parameters::number_of_threads(o.threads,
-      DAQM::parameters::progress_callback(DAQM::Progress_callback(std::ref(progress)),
-      CGAL::parameters::random_seed(o.seed).number_of_iterations(o.iterations)))))))))))))));
+      DAQM::parameters::pose_metric(DAQM::Any_pose_metric(o.metric))
+          .extremal_combiner(DAQM::Any_combiner(o.combine))
+          .orientation_guidance(DAQM::Any_guidance(o.guidance))
+          .number_of_output_faces(o.faces)
+          .quad_dominant(quad_dominant)
+          .store_fields(store_fields)
+          .crease_angle(o.crease)
+          .guidance_salient_threshold(o.salient)
+          .guidance_weight(o.guidance_weight)
+          .quad_cleanup(!o.no_cleanup)
+          .relaxation_iterations(o.relax)
+          .number_of_threads(o.threads)
+          .progress_callback(DAQM::Progress_callback(std::ref(progress)))
+          .random_seed(o.seed)
+          .number_of_iterations(o.iterations));
 }
 
 } // namespace daqm_tool

@@ -15,60 +15,71 @@ namespace Deformation_aware_quad_meshing {
 /// Progress report: stage name, fraction done in [0,1].
 using Progress_callback = std::function<void(const std::string&, double)>;
 
+// Every tag of the package, once: the tags, and the chaining members below.
+#define DAQM_PARAMETER_LIST(X)                                                                            \
+  X(number_of_threads) X(jet_fitting_rings) X(progress_callback) X(guidance_salient_threshold)           \
+  X(pullback_cache_bytes) X(guidance_weight) X(boundary_alignment) X(pose_metric) X(extremal_combiner)    \
+  X(orientation_guidance) X(number_of_output_faces) X(quad_dominant) X(face_count_tolerance)              \
+  X(hausdorff_error_bound) X(maximum_embedding_distance) X(store_vertex_distances) X(crease_angle)       \
+  X(store_fields) X(quad_cleanup) X(relaxation_iterations)
+
 namespace internal_np {
 #define DAQM_PARAMETER_TAG(name) struct name##_t {};
-DAQM_PARAMETER_TAG(number_of_threads)
-DAQM_PARAMETER_TAG(metric_regularization)
-DAQM_PARAMETER_TAG(uniform_scale)
-DAQM_PARAMETER_TAG(jet_fitting_rings)
-DAQM_PARAMETER_TAG(conservative_scaling)
-DAQM_PARAMETER_TAG(blend_factor)
-DAQM_PARAMETER_TAG(max_verification_passes)
-DAQM_PARAMETER_TAG(progress_callback)
-DAQM_PARAMETER_TAG(guidance_salient_threshold)
-DAQM_PARAMETER_TAG(pullback_cache_bytes)
-DAQM_PARAMETER_TAG(guidance_weight)
-DAQM_PARAMETER_TAG(boundary_alignment)
-DAQM_PARAMETER_TAG(pose_metric)
-DAQM_PARAMETER_TAG(extremal_combiner)
-DAQM_PARAMETER_TAG(orientation_guidance)
-DAQM_PARAMETER_TAG(number_of_output_faces)
-DAQM_PARAMETER_TAG(quad_dominant)
-DAQM_PARAMETER_TAG(face_count_tolerance)
-DAQM_PARAMETER_TAG(hausdorff_error_bound)
-DAQM_PARAMETER_TAG(maximum_embedding_distance)
-DAQM_PARAMETER_TAG(store_vertex_distances)
-DAQM_PARAMETER_TAG(crease_angle)
-DAQM_PARAMETER_TAG(store_fields)
-DAQM_PARAMETER_TAG(quad_cleanup)
-DAQM_PARAMETER_TAG(relaxation_iterations)
+DAQM_PARAMETER_LIST(DAQM_PARAMETER_TAG)
 #undef DAQM_PARAMETER_TAG
 } // namespace internal_np
 
-/// The package's own named parameters. CGAL 5.5 gives chaining members only to
-/// its own tags, so each of ours is a free function taking an optional base
-/// pack: `number_of_threads(2, CGAL::parameters::verbose(true))`.
+/// The package's named parameters chain as CGAL's do:
+/// `DAQM::parameters::number_of_output_faces(5000).extremal_combiner(g).number_of_threads(2)`.
+/// CGAL 5.5 gives chaining members only to its own tags, so the pack here is
+/// a `CGAL::Named_function_parameters` (CGAL's functions read it as theirs)
+/// with a member for every tag, the package's and CGAL's
+/// (`...vertex_point_map(vpm).random_seed(3)`), each returning the same kind
+/// of pack. Every free function also starts a chain, and still takes an
+/// optional base pack: `number_of_threads(2, CGAL::parameters::verbose(true))`.
 namespace parameters {
-#define DAQM_PARAMETER_FUNCTION(name)                                                          \
-  template <typename T, typename Base = CGAL::parameters::Default_named_parameters>           \
-  CGAL::Named_function_parameters<T, internal_np::name##_t, Base> name(const T& value,         \
-                                                                       const Base& base = Base()) { \
-    return CGAL::Named_function_parameters<T, internal_np::name##_t, Base>(value, base);       \
+
+template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
+struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base> {
+  using CGAL::Named_function_parameters<T, Tag, Base>::Named_function_parameters;
+  using self = Named_function_parameters<T, Tag, Base>;
+
+#define DAQM_CHAIN_MEMBER(TAG, NAME)                                                  \
+  template <typename K>                                                               \
+  Named_function_parameters<K, TAG, self> NAME(const K& k) const {                    \
+    return Named_function_parameters<K, TAG, self>(k, *this);                         \
+  }
+#define DAQM_OWN_MEMBER(name) DAQM_CHAIN_MEMBER(internal_np::name##_t, name)
+  DAQM_PARAMETER_LIST(DAQM_OWN_MEMBER)
+#undef DAQM_OWN_MEMBER
+#define CGAL_add_named_parameter(X, Y, Z) DAQM_CHAIN_MEMBER(CGAL::internal_np::X, Z)
+#include <CGAL/STL_Extension/internal/parameters_interface.h>
+#undef CGAL_add_named_parameter
+#undef DAQM_CHAIN_MEMBER
+};
+
+// CGAL's parameters as chain starts too: `vertex_point_map(vpm).number_of_threads(2)`.
+#define CGAL_add_named_parameter(X, Y, Z)                                            \
+  template <typename K>                                                               \
+  Named_function_parameters<K, CGAL::internal_np::X> Z(const K& k) {                  \
+    return Named_function_parameters<K, CGAL::internal_np::X>(k);                     \
+  }
+#include <CGAL/STL_Extension/internal/parameters_interface.h>
+#undef CGAL_add_named_parameter
+
+#define DAQM_PARAMETER_FUNCTION(name)                                                                  \
+  template <typename T>                                                                                \
+  Named_function_parameters<T, internal_np::name##_t> name(const T& value) {                           \
+    return Named_function_parameters<T, internal_np::name##_t>(value);                                 \
+  }                                                                                                    \
+  template <typename T, typename Base>                                                                 \
+  Named_function_parameters<T, internal_np::name##_t, Base> name(const T& value, const Base& base) {  \
+    return Named_function_parameters<T, internal_np::name##_t, Base>(value, base);                     \
   }
 /// Number of worker threads (TBB); 0 = all cores. Results do not depend on it.
 DAQM_PARAMETER_FUNCTION(number_of_threads)
-/// epsilon of the curvature metrics, relative to the mesh scale (default 1).
-DAQM_PARAMETER_FUNCTION(metric_regularization)
-/// s of the uniform metric s*I (default 1).
-DAQM_PARAMETER_FUNCTION(uniform_scale)
 /// Rings of neighbours used by jet fitting (default 2).
 DAQM_PARAMETER_FUNCTION(jet_fitting_rings)
-/// Scale the approximate maximum by c = max_i lambda_max(G^-1 g_0i) (default false).
-DAQM_PARAMETER_FUNCTION(conservative_scaling)
-/// Weight of the maximum in the max/min blend (default 0.5).
-DAQM_PARAMETER_FUNCTION(blend_factor)
-/// Cap on re-streaming passes of the exact combiners (default 8).
-DAQM_PARAMETER_FUNCTION(max_verification_passes)
 /// A `Progress_callback`.
 DAQM_PARAMETER_FUNCTION(progress_callback)
 /// Saliency (in [0, 1)) above which a pose's guidance direction counts (default 0.5).
@@ -108,6 +119,7 @@ DAQM_PARAMETER_FUNCTION(quad_cleanup)
 /// Tangential relaxation steps of the quad vertices on the surface after the clean-up (default 10; 0: none).
 DAQM_PARAMETER_FUNCTION(relaxation_iterations)
 #undef DAQM_PARAMETER_FUNCTION
+#undef DAQM_PARAMETER_LIST
 } // namespace parameters
 
 namespace internal {

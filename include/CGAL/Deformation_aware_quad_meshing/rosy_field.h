@@ -119,14 +119,17 @@ public:
   }
 
   /// Sum over edges of 1 - Re(z_i conj(neighbour term)), in [0, 2] per edge.
-  double energy() const {
-    double e = 0.;
-    for (std::size_t i = 0; i < m_l.size(); ++i) {
+  /// Per vertex in parallel, summed in index order: the same number from any
+  /// thread count (sequential, the two energies per level were a sixth of the
+  /// cross field's time at 844k triangles).
+  double energy(int threads) const {
+    std::vector<double> e(m_l.size(), 0.);
+    parallel_for_each_index(m_l.size(), threads, [&](std::size_t i) {
       const std::complex<double> zi = pow4(whitened(m_v[i], state[i]));
       for (std::size_t k = m_l.offsets[i]; k < m_l.offsets[i + 1]; ++k)
-        if (m_l.neighbours[k] > i) e += 1. - std::real(zi * std::conj(neighbour_term(i, m_l.neighbours[k])));
-    }
-    return e;
+        if (m_l.neighbours[k] > i) e[i] += 1. - std::real(zi * std::conj(neighbour_term(i, m_l.neighbours[k])));
+    });
+    return std::accumulate(e.begin(), e.end(), 0.);
   }
 
   /// The coarsest level's start: with seed 0 every cross is one world
@@ -381,7 +384,7 @@ Cross_field_report solve_cross_field(const Field_problem<TriangleMesh>& p, const
           return Rosy_solver(p.levels[k], o.align_boundary ? &p.tangents[k] : nullptr, o.guidance_weight, o.seed);
         },
         [&](std::size_t k, Rosy_solver& solver) {
-          report.energy_after[k] = solver.energy();
+          report.energy_after[k] = solver.energy(o.threads);
           if (k != 0) return;
           for (std::size_t f = 0; f < p.domain.number_of_faces(); ++f) {
             const auto& t = p.domain.triangles[f];
@@ -393,7 +396,7 @@ Cross_field_report solve_cross_field(const Field_problem<TriangleMesh>& p, const
           }
           cross = solver.state;
         },
-        [&](std::size_t k, Rosy_solver& solver) { report.energy_before[k] = solver.energy(); });
+        [&](std::size_t k, Rosy_solver& solver) { report.energy_before[k] = solver.energy(o.threads); });
   });
   return report;
 }

@@ -50,6 +50,14 @@ inline Refined_triangles refine_long_edges(const std::vector<Eigen::Vector3d>& p
     return std::isfinite(l2) && l2 > 0. ? std::sqrt(l2) : 0.;
   };
   for (int pass = 0; pass < 64; ++pass) {
+    // An edge is long when it is in the metric of one of its triangles, so
+    // a scan of the triangles tells whether any is, without the edge map
+    // (which took 1.4 s at 844k triangles when nothing was to be refined).
+    bool any_long_edge = false;
+    for (std::size_t t = 0; t < r.triangles.size() && !any_long_edge; ++t)
+      for (int k = 0; k < 3; ++k)
+        if (metric_length(r.triangles[t][k], r.triangles[t][(k + 1) % 3], t) > max_length) any_long_edge = true;
+    if (!any_long_edge) break;
     // Edge -> its (one or two) triangles and slot.
     std::unordered_map<std::uint64_t, std::array<std::int64_t, 4>> edges;  // t0, k0, t1, k1
     edges.reserve(2 * r.triangles.size());
