@@ -135,12 +135,12 @@ void run_set(const Options& o, const std::string& set, std::ofstream& summary) {
       const auto t0 = Clock::now();
       const auto q = DAQM::quadrangulate_poses(
           ref, poses, quad,
-          DAQM::parameters::pose_metric(DAQM::Any_pose_metric(metric),
-          DAQM::parameters::extremal_combiner(DAQM::Any_combiner(combine),
-          DAQM::parameters::number_of_output_faces(o.faces,
-          DAQM::parameters::face_count_tolerance(0.01,
-          DAQM::parameters::crease_angle(o.crease,
-          DAQM::parameters::number_of_threads(o.threads)))))));
+          DAQM::parameters::pose_metric(DAQM::Any_pose_metric(metric))
+              .extremal_combiner(DAQM::Any_combiner(combine))
+              .number_of_output_faces(o.faces)
+              .face_count_tolerance(0.01)
+              .crease_angle(o.crease)
+              .number_of_threads(o.threads));
       r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
       r.evaluation = DAQM::evaluate_quad_mesh(ref, poses, quad, q.embedding,
                                               DAQM::parameters::store_vertex_distances(true).number_of_threads(o.threads));

@@ -114,9 +114,9 @@ TEST_P(Trapped_sets, WholePipelineDividesByZeroAndMakesNaNNowhere) {
     for (int threads : {1, 2}) {
       Mesh quad;
       DAQM::quadrangulate_poses(poses.reference_mesh(), poses, quad,
-                                DAQM::parameters::number_of_output_faces(2000.,
-                                DAQM::parameters::extremal_combiner(DAQM::Any_combiner(combine),
-                                DAQM::parameters::number_of_threads(threads))));
+                                DAQM::parameters::number_of_output_faces(2000.)
+                                    .extremal_combiner(DAQM::Any_combiner(combine))
+                                    .number_of_threads(threads));
       EXPECT_GT(quad.number_of_faces(), 0u) << combine << ", " << threads << " threads";
     }
 #else

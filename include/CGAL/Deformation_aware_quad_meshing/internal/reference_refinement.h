@@ -84,15 +84,12 @@ inline Refined_triangles refine_long_edges(const std::vector<Eigen::Vector3d>& p
         if (e[2 * s] >= 0) longest[std::size_t(e[2 * s])] = std::max(longest[std::size_t(e[2 * s])], here);
     }
     std::vector<std::pair<double, std::uint64_t>> long_edges;
-    bool any_long = false;
     for (const auto& [k, e] : edges) {
       const double l = edge_length(e);
       if (!(l > max_length)) continue;
-      any_long = true;
       if (longest[std::size_t(e[0])].second == k && (e[2] < 0 || longest[std::size_t(e[2])].second == k))
         long_edges.push_back({l, k});
     }
-    if (!any_long) break;
     if (r.triangles.size() + 2 * long_edges.size() > max_triangles) break;
     std::sort(long_edges.begin(), long_edges.end(), [](const auto& x, const auto& y) {
       return x.first > y.first || (x.first == y.first && x.second < y.second);
