@@ -357,6 +357,17 @@ TEST(PoseInput, MalformedOffAndPlyFilesAreRefusedWithTheLine) {
       {dir.file("list.ply", ply_head + "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
                                        "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 -2\n"),
        "line 13: a vertex index of face 0 is -2"},
+      // Read over the first, a second vertex element let face indices pass
+      // the first's count (the fuzzer found it, fuzz/regressions).
+      {dir.file("two_vertex.ply", ply_head + "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                                             "element vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+                                             "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                                             "0 0 0\n1 0 0\n0 1 0\n0 0 0\n3 0 1 2\n"),
+       "line 7: a second vertex element"},
+      {dir.file("two_face.ply", ply_head + "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                                           "element face 1\nproperty list uchar int vertex_indices\nproperty float q\n"
+                                           "element face 2\nproperty list uchar int vertex_indices\nend_header\n"),
+       "line 10: a second face element"},
   };
   for (const auto& [file, expected] : cases) {
     const std::string e = error_of({file});

@@ -224,6 +224,11 @@ private:
         Element e;
         e.name = std::string(Text_scanner::token(rest));
         if (e.name.empty()) m_header.fail("an element without a name");
+        // A second vertex or face element would be read over the first, with
+        // counts the index check and the face properties no longer match.
+        if ((e.name == "vertex" || e.name == "face") &&
+            std::any_of(m_elements.begin(), m_elements.end(), [&](const Element& o) { return o.name == e.name; }))
+          m_header.fail("a second " + e.name + " element");
         e.count = m_header.count(Text_scanner::token(rest), m_text.size(), "the count of element " + e.name);
         m_elements.push_back(std::move(e));
       } else if (key == "property") {
