@@ -1,7 +1,8 @@
 find_package(GTest REQUIRED)
 # One executable: CGAL headers make every translation unit slow to compile.
 add_executable(daqm_tests test_jacobian_metric.cpp test_combiners.cpp test_pose_input.cpp test_end_to_end.cpp
-  test_cross_field.cpp test_quad_mesh.cpp test_integer_parametrization.cpp test_quad_cleanup.cpp test_evaluation.cpp)
+  test_cross_field.cpp test_quad_mesh.cpp test_integer_parametrization.cpp test_quad_cleanup.cpp test_evaluation.cpp
+  test_face_graphs.cpp)
 target_link_libraries(daqm_tests PRIVATE Deformation_aware_quad_meshing GTest::gtest_main)
 # The shared pose sets live beside the checkout; tests skip cleanly without them.
 target_compile_definitions(daqm_tests PRIVATE DAQM_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
@@ -52,6 +53,16 @@ if(TARGET daqm)
   add_test(NAME cli.remesh_report_keys COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/arm_remesh.json)
   set_tests_properties(cli.remesh_report_keys PROPERTIES FIXTURES_REQUIRED arm_quads
                        PASS_REGULAR_EXPRESSION "\"euler_characteristic\": 2.*\"timings_s\".*\"extraction\"")
+  # Every combiner the library has, with its own argument (the blend weight).
+  add_test(NAME cli.remesh_blend COMMAND daqm remesh ${arm} --faces 300 --combine blend --blend 0.25 --quiet
+           --report ${CMAKE_CURRENT_BINARY_DIR}/arm_blend.json)
+  set_tests_properties(cli.remesh_blend PROPERTIES FIXTURES_REQUIRED arm FIXTURES_SETUP arm_blend
+                       PASS_REGULAR_EXPRESSION "euclidean / blend / curvature.*boundary edges / euler +0 / 2")
+  add_test(NAME cli.remesh_blend_report COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/arm_blend.json)
+  set_tests_properties(cli.remesh_blend_report PROPERTIES FIXTURES_REQUIRED arm_blend
+                       PASS_REGULAR_EXPRESSION "\"blend\": 0.25,.*\"combine\": \"blend\"")
+  add_test(NAME cli.fields_min COMMAND daqm fields ${arm} --faces 300 --combine min --quiet)
+  set_tests_properties(cli.fields_min PROPERTIES FIXTURES_REQUIRED arm PASS_REGULAR_EXPRESSION "index sum 8/4")
   add_test(NAME cli.fields COMMAND daqm fields ${arm} --faces 800 --guidance none --out ${CMAKE_CURRENT_BINARY_DIR}/arm_xfields.ply
            --report ${CMAKE_CURRENT_BINARY_DIR}/arm_xfields.json)
   set_tests_properties(cli.fields PROPERTIES FIXTURES_REQUIRED arm PASS_REGULAR_EXPRESSION "index sum 8/4")
@@ -76,3 +87,11 @@ if(TARGET daqm)
   add_test(NAME cli.remesh_evaluate COMMAND daqm remesh ${arm} --faces 400 --evaluate --report ${CMAKE_CURRENT_BINARY_DIR}/arm_remesh_eval.json)
   set_tests_properties(cli.remesh_evaluate PROPERTIES FIXTURES_REQUIRED arm PASS_REGULAR_EXPRESSION "worst ")
 endif()
+
+# find_package as a downstream project uses it: install into a scratch
+# prefix, build test/consumer against it, run it. It compiles the pipeline
+# once more, so it starts first (COST) beside the other tests.
+add_test(NAME consumer.find_package
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 1500 COST 1000)

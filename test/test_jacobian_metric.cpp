@@ -89,7 +89,7 @@ TEST(MetricField, RigidMotionPosesGiveTheReferenceMetricForEveryCombiner) {
     const bool shape = tol > 1e-8;  // jet fitting is rotation invariant only up to rounding in its PCA
     auto ref = shape ? run(DAQM::Shape_operator_metric(), DAQM::Reference_combiner())
                      : run(DAQM::Euclidean_metric(), DAQM::Reference_combiner());
-    for (const std::string name : {"average", "max", "exact-max", "min", "blend"}) {
+    for (const std::string& name : DAQM::Any_combiner::names()) {  // the command line's list
       auto got = shape ? run(DAQM::Shape_operator_metric(), DAQM::Any_combiner(name))
                        : run(DAQM::Euclidean_metric(), DAQM::Any_combiner(name));
       double worst = 0.;
@@ -97,6 +97,18 @@ TEST(MetricField, RigidMotionPosesGiveTheReferenceMetricForEveryCombiner) {
         worst = std::max(worst, (got[f].matrix() - ref[f].matrix()).norm() / ref[f].matrix().norm());
       EXPECT_LT(worst, tol) << name << (shape ? " shape metric" : " euclidean metric");
     }
+  }
+}
+
+TEST(RuntimeSelection, EveryListedNameIsAPolicyAndAnUnknownNameListsThem) {
+  for (const std::string& name : DAQM::Any_pose_metric::names()) EXPECT_NO_THROW(DAQM::Any_pose_metric{name}) << name;
+  for (const std::string& name : DAQM::Any_guidance::names()) EXPECT_NO_THROW(DAQM::Any_guidance{name}) << name;
+  EXPECT_EQ(DAQM::Any_combiner::names().size(), std::variant_size_v<decltype(DAQM::Any_combiner::v)>);
+  try {
+    DAQM::Any_combiner c("maximum");
+    ADD_FAILURE() << "an unknown combiner was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "unknown combiner 'maximum' (choose reference|average|max|exact-max|min|blend)");
   }
 }
 

@@ -1,6 +1,6 @@
 // daqm evaluate: how well a quad mesh on pose 0 (made by daqm or any other tool) does in every pose.
 #include "commands.h"
-#include "evaluation_report.h"
+#include "reports.h"
 #include "output_paths.h"
 
 #include <CGAL/Deformation_aware_quad_meshing/field_io.h>
@@ -56,9 +56,7 @@ void run_evaluate(const Evaluate_options& o) {
     j["quad"] = counts_json(e.counts);
     j["quad"]["file"] = o.quad;
     add_evaluation(j, e, files);
-    std::ofstream out(o.report);
-    if (!out) throw DAQM::Input_error("cannot write report " + o.report);
-    out << j.dump(2) << '\n';
+    write_report(o.report, j);
   }
   if (!o.csv.empty()) write_evaluation_csv(o.csv, e, files);
   if (!o.colors.empty()) {
@@ -67,9 +65,7 @@ void run_evaluate(const Evaluate_options& o) {
     for (const auto& p : e.poses)
       for (double d : p.input_vertex_distance) range = std::max(range, d);
     for (const auto& p : e.poses) {
-      char name[32];
-      std::snprintf(name, sizeof name, "%04zu.ply", p.index);
-      DAQM::write_vertex_scalar_ply((std::filesystem::path(o.colors) / name).string(), poses.reference_mesh(),
+      DAQM::write_vertex_scalar_ply((std::filesystem::path(o.colors) / DAQM::pose_file_name(p.index, e.poses.size(), ".ply")).string(), poses.reference_mesh(),
                                     poses.pose_point_map(p.index), p.input_vertex_distance, "distance", range, false);
     }
   }

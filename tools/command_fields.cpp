@@ -3,6 +3,7 @@
 #include "commands.h"
 #include "output_paths.h"
 #include "pipeline.h"
+#include "reports.h"
 
 #include <CGAL/Surface_mesh/IO/PLY.h>
 
@@ -70,11 +71,7 @@ void run_fields(const Fields_options& o) {
   j["position_singularities_after"] = ip.position_singularities_after;
   j["energy_before"] = c.energy_before;
   j["energy_after"] = c.energy_after;
-  if (!o.report.empty()) {
-    std::ofstream out(o.report);
-    if (!out) throw DAQM::Input_error("cannot write report " + o.report);
-    out << j.dump(2) << '\n';
-  }
+  if (!o.report.empty()) write_report(o.report, j);
   std::cout << "cross singularities " << c.singularities.size() << " (index sum " << c.index_sum_quarters
             << "/4), position singularities " << ip.position_singularities_before << " before the integer step, "
             << ip.position_singularities_after << " after; lattice scale " << r.position_field.lattice_scale

@@ -1,10 +1,10 @@
 // daqm metric: poses in, combined metric and guidance field out (FIELDS.ply).
 #include "commands.h"
 #include "output_paths.h"
+#include "reports.h"
 
 #include <CGAL/Deformation_aware_quad_meshing/deformation_metric.h>
 #include <CGAL/Deformation_aware_quad_meshing/field_io.h>
-#include <CGAL/Deformation_aware_quad_meshing/runtime_selection.h>
 
 #include <nlohmann/json.hpp>
 
@@ -19,12 +19,10 @@ namespace DAQM = CGAL::Deformation_aware_quad_meshing;
 namespace daqm_tool {
 namespace {
 
-struct Metric_options {
+struct Metric_options : Metric_choices {
   std::vector<std::string> poses;
-  std::string metric = "euclidean", combine = "max", guidance = "curvature";
   std::string out, report;
-  double uniform_scale = 1., regularization = 1., blend = 0.5, salient = 0.5;
-  bool conservative = false, quiet = false, stream = false;
+  bool quiet = false, stream = false;
   int threads = 0;
 };
 
@@ -52,9 +50,9 @@ void run_metric(const Metric_options& o, PoseRange& poses, Clock::time_point t0)
   auto metric_map = mesh.add_property_map<Mesh::Face_index, Eigen::Matrix3d>("f:daqm_metric").first;
   auto guidance_map = mesh.add_property_map<Mesh::Face_index, DAQM::Guidance_direction>("f:daqm_guidance").first;
 
-  const DAQM::Any_pose_metric metric(o.metric, o.uniform_scale, o.regularization);
-  const DAQM::Any_guidance guidance(o.guidance);
-  DAQM::Any_combiner combiner(o.combine, o.conservative, o.blend);
+  const DAQM::Any_pose_metric metric = o.pose_metric();
+  const DAQM::Any_guidance guidance = o.orientation_guidance();
+  DAQM::Any_combiner combiner = o.combiner();
   Progress_line progress(!o.quiet);
   const auto np = DAQM::parameters::number_of_threads(o.threads)
                       .progress_callback(DAQM::Progress_callback(std::ref(progress)))
@@ -88,8 +86,8 @@ void run_metric(const Metric_options& o, PoseRange& poses, Clock::time_point t0)
     nlohmann::json j;
     j["input"] = {{"poses", r.poses}, {"vertices", r.vertices}, {"faces", r.faces}};
     for (std::size_t i = 0; i < poses.number_of_poses(); ++i) j["input"]["files"].push_back(poses.pose_name(i));
-    j["options"] = {{"metric", o.metric}, {"combine", o.combine}, {"guidance", o.guidance},
-                    {"conservative", o.conservative}, {"regularization", o.regularization}, {"threads", o.threads}};
+    j["options"] = choices_json(o);
+    j["options"]["threads"] = o.threads;
     j["timings_s"] = {{"load", load_s}, {"metric", r.seconds_total}, {"curvature", r.seconds_curvature},
                       {"write", write_s}, {"total", total_s}};
     j["passes"] = r.passes;
@@ -103,9 +101,7 @@ void run_metric(const Metric_options& o, PoseRange& poses, Clock::time_point t0)
     for (std::size_t i = 0; i < r.pose_faces.size(); ++i)
       j["poses"].push_back({{"index", i}, {"file", poses.pose_name(i)}, {"valid", r.pose_faces[i].valid},
                             {"degenerate", r.pose_faces[i].degenerate}, {"flipped", r.pose_faces[i].flipped}});
-    std::ofstream out(o.report);
-    if (!out) throw DAQM::Input_error("cannot write report " + o.report);
-    out << j.dump(2) << '\n';
+    write_report(o.report, j);
   }
 
   std::size_t degenerate = 0, flipped = 0;
@@ -141,14 +137,7 @@ void add_metric_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("metric", "Combine the pose metrics on pose 0 into an extremal metric and an "
                                            "orientation guidance field (paper sections 4 and 5)");
   cmd->add_option("poses", o->poses, "Pose files (pose 0 first), a folder of them, or a .txt list")->required();
-  cmd->add_option("--metric", o->metric, "Pose metric")->capture_default_str()->check(CLI::IsMember({"euclidean", "uniform", "shape", "shape-squared"}));
-  cmd->add_option("--combine", o->combine, "Combiner")->capture_default_str()->check(CLI::IsMember({"reference", "average", "max", "exact-max", "min", "blend"}));
-  cmd->add_option("--guidance", o->guidance, "Orientation guidance")->capture_default_str()->check(CLI::IsMember({"curvature", "stretch", "none"}));
-  cmd->add_flag("--conservative", o->conservative, "Scale the approximate maximum so that it dominates every pose metric");
-  cmd->add_option("--regularization", o->regularization, "epsilon of the curvature metrics, relative to the mesh scale")->capture_default_str()->check(CLI::PositiveNumber);
-  cmd->add_option("--uniform-scale", o->uniform_scale, "s of the uniform metric s*I")->capture_default_str()->check(CLI::PositiveNumber);
-  cmd->add_option("--blend", o->blend, "Weight of the maximum in the blend combiner")->capture_default_str()->check(CLI::Range(0., 1.));
-  cmd->add_option("--salient-threshold", o->salient, "Saliency (curvature or stretch anisotropy, 0..1) above which guidance counts")->capture_default_str();
+  add_metric_choice_options(cmd, *o);
   cmd->add_option("--out", o->out, "Field file (PLY) with per-face g_xx..g_zz and d_x d_y d_z d_w")->check(writable_file());
   cmd->add_option("--report", o->report, "JSON report")->check(writable_file());
   cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores)")->capture_default_str()->check(CLI::NonNegativeNumber);

@@ -1,9 +1,10 @@
 // daqm remesh: poses in, one quad mesh with static connectivity out, in every pose.
 #include "commands.h"
-#include "evaluation_report.h"
+#include "reports.h"
 #include "output_paths.h"
 #include "pipeline.h"
 
+#include <CGAL/Deformation_aware_quad_meshing/field_io.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <nlohmann/json.hpp>
@@ -49,9 +50,7 @@ void run_remesh(const Remesh_options& o) {
     Mesh moved = quad;
     for (std::size_t i = 0; i < poses.number_of_poses(); ++i) {
       DAQM::deform_to_pose(result.embedding, ref, poses.pose_point_map(i), moved, moved.points());
-      char name[32];
-      std::snprintf(name, sizeof name, "%04zu.obj", i);
-      write_mesh((std::filesystem::path(o.poses_out) / name).string(), moved);
+      write_mesh((std::filesystem::path(o.poses_out) / DAQM::pose_file_name(i, poses.number_of_poses(), ".obj")).string(), moved);
     }
   }
   const double total_s = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -67,8 +66,9 @@ void run_remesh(const Remesh_options& o) {
   if (!o.report.empty()) {
     nlohmann::json j;
     j["input"] = {{"poses", poses.number_of_poses()}, {"vertices", ref.number_of_vertices()}, {"faces", ref.number_of_faces()}};
-    j["options"] = {{"metric", o.metric}, {"combine", o.combine}, {"guidance", o.guidance}, {"faces", o.faces},
-                    {"quad_dominant", o.quad_dominant}, {"crease", o.crease}, {"seed", o.seed}, {"threads", o.threads}};
+    j["options"] = choices_json(o);
+    j["options"].update({{"faces", o.faces}, {"quad_dominant", o.quad_dominant}, {"crease", o.crease}, {"seed", o.seed},
+                         {"threads", o.threads}});
     j["output"] = counts;
     j["fields"] = {{"refinement_levels", r.refinement_levels}, {"vertices", r.field_vertices},
                    {"lattice_scale", r.position_field.lattice_scale}, {"sizing_attempts", r.sizing_attempts},
@@ -104,9 +104,7 @@ void run_remesh(const Remesh_options& o) {
       add_evaluation(j, evaluation, pose_files(poses));
       j["timings_s"]["evaluation"] = evaluation_s;
     }
-    std::ofstream out(o.report);
-    if (!out) throw DAQM::Input_error("cannot write report " + o.report);
-    out << j.dump(2) << '\n';
+    write_report(o.report, j);
   }
   std::cout << std::left << std::setw(32) << "input poses / vertices / faces" << poses.number_of_poses() << " / "
             << ref.number_of_vertices() << " / " << ref.number_of_faces() << '\n'

@@ -2,6 +2,8 @@
 #ifndef DAQM_TOOLS_COMMANDS_H
 #define DAQM_TOOLS_COMMANDS_H
 
+#include <CGAL/Deformation_aware_quad_meshing/runtime_selection.h>
+
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -17,11 +19,41 @@ void add_remesh_command(CLI::App& app);
 void add_fields_command(CLI::App& app);
 void add_evaluate_command(CLI::App& app);
 
-/// Options shared by the commands that run the metric stage and the fields.
-struct Pipeline_options {
-  std::vector<std::string> poses;
+/// The metric, combiner and guidance by name, with the policies' own
+/// arguments: what every command that runs the metric stage takes.
+struct Metric_choices {
   std::string metric = "euclidean", combine = "max", guidance = "curvature";
-  double faces = 1000., crease = 0., salient = 0.5, guidance_weight = 1.;
+  double salient = 0.5, uniform_scale = 1., regularization = 1., blend = 0.5;
+  bool conservative = false;
+
+  CGAL::Deformation_aware_quad_meshing::Any_pose_metric pose_metric() const {
+    return CGAL::Deformation_aware_quad_meshing::Any_pose_metric(metric, uniform_scale, regularization);
+  }
+  CGAL::Deformation_aware_quad_meshing::Any_combiner combiner() const {
+    return CGAL::Deformation_aware_quad_meshing::Any_combiner(combine, conservative, blend);
+  }
+  CGAL::Deformation_aware_quad_meshing::Any_guidance orientation_guidance() const {
+    return CGAL::Deformation_aware_quad_meshing::Any_guidance(guidance);
+  }
+};
+
+inline void add_metric_choice_options(CLI::App* cmd, Metric_choices& o) {
+  namespace DAQM = CGAL::Deformation_aware_quad_meshing;
+  cmd->add_option("--metric", o.metric, "Pose metric")->capture_default_str()->check(CLI::IsMember(DAQM::Any_pose_metric::names()));
+  cmd->add_option("--combine", o.combine, "Combiner of the pose metrics")->capture_default_str()->check(CLI::IsMember(DAQM::Any_combiner::names()));
+  cmd->add_option("--guidance", o.guidance, "Orientation guidance")->capture_default_str()->check(CLI::IsMember(DAQM::Any_guidance::names()));
+  cmd->add_option("--salient-threshold", o.salient, "Saliency (curvature or stretch anisotropy, 0..1) above which guidance counts")
+      ->capture_default_str()->check(CLI::Range(0., 1.));
+  cmd->add_flag("--conservative", o.conservative, "Scale the approximate maximum so that it dominates every pose metric");
+  cmd->add_option("--regularization", o.regularization, "epsilon of the curvature metrics, relative to the mesh scale")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--uniform-scale", o.uniform_scale, "s of the uniform metric s*I")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--blend", o.blend, "Weight of the maximum in the blend combiner")->capture_default_str()->check(CLI::Range(0., 1.));
+}
+
+/// Options shared by the commands that run the whole pipeline.
+struct Pipeline_options : Metric_choices {
+  std::vector<std::string> poses;
+  double faces = 1000., face_tolerance = 0.02, crease = 0., guidance_weight = 1.;
   int threads = 0, iterations = 20, relax = 10;
   unsigned seed = 0;
   bool quiet = false, no_cleanup = false;
@@ -30,11 +62,9 @@ struct Pipeline_options {
 inline void add_pipeline_options(CLI::App* cmd, Pipeline_options& o) {
   cmd->add_option("poses", o.poses, "Pose files (pose 0 first), a folder of them, or a .txt list")->required();
   cmd->add_option("--faces", o.faces, "Faces of the final quad mesh")->capture_default_str()->check(CLI::Range(1., 1e9));
-  cmd->add_option("--metric", o.metric, "Pose metric")->capture_default_str()->check(CLI::IsMember({"euclidean", "uniform", "shape", "shape-squared"}));
-  cmd->add_option("--combine", o.combine, "Combiner of the pose metrics")->capture_default_str()->check(CLI::IsMember({"reference", "average", "max", "exact-max"}));
-  cmd->add_option("--guidance", o.guidance, "Orientation guidance")->capture_default_str()->check(CLI::IsMember({"curvature", "stretch", "none"}));
-  cmd->add_option("--salient-threshold", o.salient, "Saliency (curvature or stretch anisotropy, 0..1) above which guidance counts")
-      ->capture_default_str()->check(CLI::Range(0., 1.));
+  cmd->add_option("--face-tolerance", o.face_tolerance, "Relative distance of the face count from --faces at which the sizing stops")
+      ->capture_default_str()->check(CLI::Range(0., 0.5));
+  add_metric_choice_options(cmd, o);
   cmd->add_option("--guidance-weight", o.guidance_weight, "Weight of the guidance in the cross field, relative to smoothness")
       ->capture_default_str()->check(CLI::Range(0., 1e6));
   cmd->add_option("--crease", o.crease, "Dihedral angle (degrees) above which an edge is a crease the quads follow (0 = none)")

@@ -6,7 +6,6 @@
 #include "commands.h"
 
 #include <CGAL/Deformation_aware_quad_meshing/quadrangulate_poses.h>
-#include <CGAL/Deformation_aware_quad_meshing/runtime_selection.h>
 
 #include <functional>
 
@@ -18,10 +17,11 @@ auto run_pipeline(const Pipeline_options& o, const Mesh& reference, const PoseRa
   namespace DAQM = CGAL::Deformation_aware_quad_meshing;
   return DAQM::quadrangulate_poses(
       reference, poses, quad,
-      DAQM::parameters::pose_metric(DAQM::Any_pose_metric(o.metric))
-          .extremal_combiner(DAQM::Any_combiner(o.combine))
-          .orientation_guidance(DAQM::Any_guidance(o.guidance))
+      DAQM::parameters::pose_metric(o.pose_metric())
+          .extremal_combiner(o.combiner())
+          .orientation_guidance(o.orientation_guidance())
           .number_of_output_faces(o.faces)
+          .face_count_tolerance(o.face_tolerance)
           .quad_dominant(quad_dominant)
           .store_fields(store_fields)
           .crease_angle(o.crease)

@@ -1,6 +1,9 @@
-// JSON and CSV forms of an evaluation, shared by `daqm evaluate` and `daqm remesh --evaluate`.
-#ifndef DAQM_TOOLS_EVALUATION_REPORT_H
-#define DAQM_TOOLS_EVALUATION_REPORT_H
+// The commands' JSON reports and the CSV of an evaluation (`daqm evaluate`
+// and `daqm remesh --evaluate` share it).
+#ifndef DAQM_TOOLS_REPORTS_H
+#define DAQM_TOOLS_REPORTS_H
+
+#include "commands.h"
 
 #include <CGAL/Deformation_aware_quad_meshing/evaluation.h>
 
@@ -13,6 +16,21 @@
 #include <vector>
 
 namespace daqm_tool {
+
+/// Writes `report` to `file` (already checked writable by the option).
+inline void write_report(const std::string& file, const nlohmann::json& report) {
+  std::ofstream out(file);
+  if (!out) throw CGAL::Deformation_aware_quad_meshing::Input_error("cannot write report " + file);
+  out << report.dump(2) << '\n';
+  if (!out) throw CGAL::Deformation_aware_quad_meshing::Input_error("failed writing report " + file);
+}
+
+/// The metric stage's choices as a report's "options" start.
+inline nlohmann::json choices_json(const Metric_choices& o) {
+  return {{"metric", o.metric},           {"combine", o.combine},           {"guidance", o.guidance},
+          {"salient_threshold", o.salient}, {"conservative", o.conservative}, {"regularization", o.regularization},
+          {"uniform_scale", o.uniform_scale}, {"blend", o.blend}};
+}
 
 inline nlohmann::json counts_json(const CGAL::Deformation_aware_quad_meshing::Mesh_element_counts& c) {
   return {{"faces", c.faces}, {"quads", c.quads}, {"triangles", c.triangles}, {"other_faces", c.other_faces},

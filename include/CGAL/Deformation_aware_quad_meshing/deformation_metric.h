@@ -290,7 +290,7 @@ double normalize_metric_complexity(const TriangleMesh& mesh, FaceMetricMap face_
   const double current = metric_complexity(mesh, face_metric_map, np);
   if (!(current > 0.)) throw std::invalid_argument("normalize_metric_complexity: the metric has zero complexity");
   const double s = target / current;
-  for (auto f : CGAL::faces(mesh)) put(face_metric_map, f, Eigen::Matrix3d(get(face_metric_map, f) * s));
+  for (auto f : faces(mesh)) put(face_metric_map, f, Eigen::Matrix3d(get(face_metric_map, f) * s));
   return s;
 }
 

@@ -115,13 +115,13 @@ Quad_mesh_evaluation evaluate_quad_mesh(const TriangleMesh& reference_mesh, cons
   const int threads = internal::choose(np, internal_np::number_of_threads_t{}, 0);
   const bool store = internal::choose(np, internal_np::store_vertex_distances_t{}, false);
   const Progress_callback progress = internal::choose(np, internal_np::progress_callback_t{}, Progress_callback());
-  if (CGAL::is_empty(quad_mesh) || CGAL::num_faces(quad_mesh) == 0)
+  if (CGAL::is_empty(quad_mesh) || num_faces(quad_mesh) == 0)
     throw Input_error("evaluate_quad_mesh: the quad mesh has no faces");
   if (!CGAL::is_triangle_mesh(reference_mesh))
     throw Input_error("evaluate_quad_mesh: the reference pose must be a triangle mesh");
-  if (embedding.locations.size() != CGAL::num_vertices(quad_mesh))
+  if (embedding.locations.size() != num_vertices(quad_mesh))
     throw std::invalid_argument("evaluate_quad_mesh: the embedding has " + std::to_string(embedding.locations.size()) +
-                                " locations for " + std::to_string(CGAL::num_vertices(quad_mesh)) + " quad vertices");
+                                " locations for " + std::to_string(num_vertices(quad_mesh)) + " quad vertices");
 
   Quad_mesh_evaluation result;
   result.counts = count_mesh_elements(quad_mesh);
@@ -142,7 +142,7 @@ Quad_mesh_evaluation evaluate_quad_mesh(const TriangleMesh& reference_mesh, cons
     Pose_evaluation& e = result.poses[i];
     e.index = i;
     const auto pose_map = boost::make_iterator_property_map(pose_points.begin(), rvim);
-    std::vector<Point> quad_points(CGAL::num_vertices(quad_mesh));
+    std::vector<Point> quad_points(num_vertices(quad_mesh));
     const auto quad_map = boost::make_iterator_property_map(quad_points.begin(), qvim);
     deform_to_pose(embedding, reference_mesh, pose_map, quad_mesh, quad_map);
     const internal::Distance_mesh triangles = triangulate_along_shorter_diagonals(quad_mesh, quad_points);
@@ -164,8 +164,8 @@ Quad_mesh_evaluation evaluate_quad_mesh(const TriangleMesh& reference_mesh, cons
       for (std::size_t k = 0; k < count; ++k)
         poses.visit_pose(first + k, [&](const auto& pose_vpm) {
           std::vector<Point>& b = buffers[k];
-          b.resize(CGAL::num_vertices(reference_mesh));
-          for (auto v : CGAL::vertices(reference_mesh)) {
+          b.resize(num_vertices(reference_mesh));
+          for (auto v : vertices(reference_mesh)) {
             const auto& p = get(pose_vpm, v);
             b[get(rvim, v)] = Point(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
           }
@@ -197,7 +197,7 @@ Quad_mesh_evaluation evaluate_quad_mesh(const TriangleMesh& reference_mesh, cons
                                         const PolygonMesh& quad_mesh,
                                         const NamedParameters& np = CGAL::parameters::default_values()) {
   const auto vpm = internal::reference_point_map(reference_mesh, np);
-  if (CGAL::num_vertices(quad_mesh) == 0) throw Input_error("evaluate_quad_mesh: the quad mesh has no vertices");
+  if (num_vertices(quad_mesh) == 0) throw Input_error("evaluate_quad_mesh: the quad mesh has no vertices");
   const Quad_embedding<TriangleMesh> embedding = embed_on_reference(quad_mesh, reference_mesh, np);
   const double diagonal = internal::bounding_box_diagonal(reference_mesh, vpm);
   const double accepted = internal::choose(np, internal_np::maximum_embedding_distance_t{}, 0.01);

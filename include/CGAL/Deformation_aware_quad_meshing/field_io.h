@@ -127,6 +127,19 @@ void read_field_ply(const std::string& file, CGAL::Surface_mesh<Point>& mesh) {
   }
 }
 
+/// \ingroup PkgDAQMRef
+/// The file name of pose `index` of `count` in a folder of them: 0000.obj,
+/// 0001.obj, ... (`extension` with its dot), with as many digits as the last
+/// index needs beyond four, so that `read_pose_set()`, which sorts a folder
+/// by name, reads them back in order.
+inline std::string pose_file_name(std::size_t index, std::size_t count, const std::string& extension) {
+  int digits = 4;
+  for (std::size_t last = count > 0 ? count - 1 : 0; last >= 10000; last /= 10) ++digits;
+  char name[32];
+  std::snprintf(name, sizeof name, "%0*zu", digits, index);
+  return name + extension;
+}
+
 /// Writes every pose of a set as DIR/0000.obj, DIR/0001.obj, ...; returns the paths.
 template <typename Point>
 std::vector<std::string> write_pose_set(const Pose_set<Point>& set, const std::string& dir) {
@@ -140,9 +153,7 @@ std::vector<std::string> write_pose_set(const Pose_set<Point>& set, const std::s
   }
   std::vector<std::string> files;
   for (std::size_t i = 0; i < set.number_of_poses(); ++i) {
-    char name[32];
-    std::snprintf(name, sizeof name, "%04zu.obj", i);
-    const std::string file = (std::filesystem::path(dir) / name).string();
+    const std::string file = (std::filesystem::path(dir) / pose_file_name(i, set.number_of_poses(), ".obj")).string();
     if (!CGAL::IO::write_polygon_soup(file, set.positions(i), faces, CGAL::parameters::stream_precision(17)))
       throw Input_error("cannot write " + file);
     files.push_back(file);

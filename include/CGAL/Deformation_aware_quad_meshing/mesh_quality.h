@@ -38,21 +38,21 @@ struct Mesh_element_counts {
 template <typename PolygonMesh>
 Mesh_element_counts count_mesh_elements(const PolygonMesh& mesh) {
   Mesh_element_counts c;
-  for (auto f : CGAL::faces(mesh)) {
-    const std::size_t d = CGAL::degree(f, mesh);
+  for (auto f : faces(mesh)) {
+    const std::size_t d = degree(f, mesh);
     ++c.faces;
     c.quads += d == 4;
     c.triangles += d == 3;
     c.other_faces += d != 3 && d != 4;
   }
-  for (auto e : CGAL::edges(mesh)) {
+  for (auto e : edges(mesh)) {
     ++c.edges;
-    c.boundary_edges += CGAL::is_border(e, mesh);
+    c.boundary_edges += is_border(e, mesh);
   }
-  for (auto v : CGAL::vertices(mesh)) {
+  for (auto v : vertices(mesh)) {
     ++c.vertices;
-    const std::size_t d = CGAL::degree(v, mesh);
-    const bool on_boundary = CGAL::is_border(v, mesh) != boost::none;
+    const std::size_t d = degree(v, mesh);
+    const bool on_boundary = is_border(v, mesh) != boost::none;
     c.irregular_vertices += on_boundary ? (d != 3 && d != 2) : d != 4;
   }
   std::vector<typename boost::graph_traits<PolygonMesh>::halfedge_descriptor> pinched;
@@ -100,11 +100,11 @@ Quad_shape_statistics quad_shape_statistics(const PolygonMesh& mesh, VertexPoint
   Quad_shape_statistics s;
   std::vector<double> deviation, jacobian;
   double min_angle = std::numeric_limits<double>::infinity(), max_angle = 0.;
-  for (auto f : CGAL::faces(mesh)) {
-    if (CGAL::degree(f, mesh) != 4) continue;
+  for (auto f : faces(mesh)) {
+    if (degree(f, mesh) != 4) continue;
     Eigen::Vector3d p[4];
     int k = 0;
-    for (auto v : CGAL::vertices_around_face(CGAL::halfedge(f, mesh), mesh)) p[k++] = internal::to_eigen(get(vpm, v));
+    for (auto v : CGAL::vertices_around_face(halfedge(f, mesh), mesh)) p[k++] = internal::to_eigen(get(vpm, v));
     Eigen::Vector3d n = (p[2] - p[0]).cross(p[3] - p[1]);
     if (n.norm() > 0.) n.normalize();
     double quad_jacobian = std::numeric_limits<double>::infinity();

@@ -71,8 +71,8 @@ Quad_embedding<TriangleMesh> embed_with_locator(const PolygonMesh& quad_mesh,
   auto qim = CGAL::get_initialized_vertex_index_map(quad_mesh);
   auto qpm = get(CGAL::vertex_point, quad_mesh);
   Quad_embedding<TriangleMesh> e;
-  e.locations.resize(CGAL::num_vertices(quad_mesh));
-  for (auto v : CGAL::vertices(quad_mesh)) {
+  e.locations.resize(num_vertices(quad_mesh));
+  for (auto v : vertices(quad_mesh)) {
     const auto& p = get(qpm, v);
     const Point p3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
     const auto loc = locator.locate(p3);
@@ -107,17 +107,17 @@ void deform_to_pose(const Quad_embedding<TriangleMesh>& embedding, const Triangl
                     PosePointMap pose_point_map, const PolygonMesh& quad_mesh, QuadPointMap quad_point_map) {
   using Point = typename boost::property_traits<QuadPointMap>::value_type;
   auto qim = CGAL::get_initialized_vertex_index_map(quad_mesh);
-  if (embedding.locations.size() != CGAL::num_vertices(quad_mesh))
+  if (embedding.locations.size() != num_vertices(quad_mesh))
     throw std::invalid_argument("deform_to_pose: the embedding was made for a mesh with " +
                                 std::to_string(embedding.locations.size()) + " vertices, this one has " +
-                                std::to_string(CGAL::num_vertices(quad_mesh)));
-  for (auto v : CGAL::vertices(quad_mesh)) {
+                                std::to_string(num_vertices(quad_mesh)));
+  for (auto v : vertices(quad_mesh)) {
     const auto& loc = embedding.locations[get(qim, v)];
-    const auto h = CGAL::halfedge(loc.first, reference_mesh);
+    const auto h = halfedge(loc.first, reference_mesh);
     // Barycentric coordinates follow source(h), target(h), target(next(h)) (PMP::locate).
-    const auto& a = get(pose_point_map, CGAL::source(h, reference_mesh));
-    const auto& b = get(pose_point_map, CGAL::target(h, reference_mesh));
-    const auto& c = get(pose_point_map, CGAL::target(CGAL::next(h, reference_mesh), reference_mesh));
+    const auto& a = get(pose_point_map, source(h, reference_mesh));
+    const auto& b = get(pose_point_map, target(h, reference_mesh));
+    const auto& c = get(pose_point_map, target(next(h, reference_mesh), reference_mesh));
     const double w0 = loc.second[0], w1 = loc.second[1], w2 = loc.second[2];
     put(quad_point_map, v,
         Point(w0 * CGAL::to_double(a.x()) + w1 * CGAL::to_double(b.x()) + w2 * CGAL::to_double(c.x()),

@@ -96,7 +96,7 @@ public:
     m_work.collect_garbage();
     report.vertices = m_work.number_of_vertices();
     for (Work_mesh::Face_index f : m_work.faces()) {
-      const std::size_t n = CGAL::degree(f, m_work);
+      const std::size_t n = degree(f, m_work);
       (n == 4 ? report.quads : n == 3 ? report.triangles : report.other_faces) += 1;
     }
     return std::move(m_work);
@@ -142,7 +142,7 @@ private:
       for (const auto& ab : same) {
         const std::uint32_t a = find(ab[0]), b = find(ab[1]);
         if (a == b) continue;
-        const auto h = CGAL::halfedge(Vertex(a), Vertex(b), m_work);
+        const auto h = halfedge(Vertex(a), Vertex(b), m_work);
         if (!h.second) continue;
         const Edge e = CGAL::edge(h.first, m_work);
         if (m_class[e] != Lattice_edge::same_point) continue;  // merged with a lattice edge: keep it
@@ -273,7 +273,7 @@ private:
   }
 
   bool is_feature(Halfedge h) const { return m_work.is_border(CGAL::edge(h, m_work)) || m_feature[CGAL::edge(h, m_work)]; }
-  bool is_triangle(Face f) const { return f != Work_mesh::null_face() && CGAL::degree(f, m_work) == 3; }
+  bool is_triangle(Face f) const { return f != Work_mesh::null_face() && degree(f, m_work) == 3; }
 
   /// The two half cells on either side of a diagonal make one quad. Then
   /// leftover triangles that share an edge (not a feature) are joined, the
@@ -351,7 +351,7 @@ private:
         reached[F] = {cost, g};
         entered[F] = g;
         if (is_triangle(F)) { goal = h; found = true; break; }
-        if (CGAL::degree(F, m_work) != 4) continue;
+        if (degree(F, m_work) != 4) continue;
         for (Halfedge x : CGAL::halfedges_around_face(g, m_work)) {
           if (x == g) continue;
           const bool straight = x == m_work.next(m_work.next(g));
@@ -390,7 +390,7 @@ private:
       // A turn: the cut corner is a triangle; a centre on the cut makes it a
       // quad and the rest a hexagon, which a cut from the centre to the
       // opposite corner divides into two quads.
-      const Halfedge t = CGAL::degree(m_work.face(n), m_work) == 3 ? n : m_work.opposite(n);
+      const Halfedge t = degree(m_work.face(n), m_work) == 3 ? n : m_work.opposite(n);
       const Vertex corner = m_work.target(m_work.next(t));
       const Vertex far = m_work.target(m_work.next(m_work.next(m_work.opposite(t))));
       const Vertex c = insert_midpoint(t);

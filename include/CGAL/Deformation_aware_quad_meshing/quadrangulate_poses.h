@@ -74,7 +74,7 @@ Quad_embedding<TriangleMesh> embed_on_sheets(
   const auto surface_face = work.property_map<Work_mesh::Vertex_index, std::uint32_t>("v:face");
   auto qim = CGAL::get_initialized_vertex_index_map(quad_mesh);
   Quad_embedding<TriangleMesh> e;
-  e.locations.resize(CGAL::num_vertices(quad_mesh));
+  e.locations.resize(num_vertices(quad_mesh));
   for (const auto& [w, v] : copied) {
     const Eigen::Vector3d p = to_vector(work.point(w));
     const Sheet_location l = sheets.closest(p, surface_face.second ? surface_face.first[w] : std::uint32_t(-1));

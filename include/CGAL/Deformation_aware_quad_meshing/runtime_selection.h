@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <variant>
+#include <vector>
 
 namespace CGAL {
 namespace Deformation_aware_quad_meshing {
@@ -26,22 +27,32 @@ struct Variant_holder {
   template <typename F>
   decltype(auto) visit(F&& f) { return std::visit(std::forward<F>(f), v); }
 };
-[[noreturn]] inline void unknown_choice(const std::string& what, const std::string& name, const char* choices) {
-  throw std::invalid_argument("unknown " + what + " '" + name + "' (choose " + choices + ")");
+/// The names joined by '|', as in a usage line.
+inline std::string joined_names(const std::vector<std::string>& names) {
+  std::string all;
+  for (const std::string& n : names) all += (all.empty() ? "" : "|") + n;
+  return all;
+}
+[[noreturn]] inline void unknown_choice(const std::string& what, const std::string& name, const std::vector<std::string>& names) {
+  throw std::invalid_argument("unknown " + what + " '" + name + "' (choose " + joined_names(names) + ")");
 }
 } // namespace internal
 
 /// `PoseMetric` selected by name: euclidean, uniform, shape, shape-squared.
 struct Any_pose_metric
     : internal::Variant_holder<std::variant<Euclidean_metric, Uniform_metric, Shape_operator_metric, Shape_operator_squared_metric>> {
-  static constexpr const char* choices = "euclidean|uniform|shape|shape-squared";
+  /// Every name the constructor takes (the command line's choice list).
+  static const std::vector<std::string>& names() {
+    static const std::vector<std::string> n = {"euclidean", "uniform", "shape", "shape-squared"};
+    return n;
+  }
   bool requires_curvature = false;
   Any_pose_metric(const std::string& name, double uniform_scale = 1., double regularization = 1.) {
     if (name == "euclidean") v = Euclidean_metric();
     else if (name == "uniform") v = Uniform_metric(uniform_scale);
     else if (name == "shape") v = Shape_operator_metric(regularization);
     else if (name == "shape-squared") v = Shape_operator_squared_metric(regularization);
-    else internal::unknown_choice("metric", name, choices);
+    else internal::unknown_choice("metric", name, names());
     requires_curvature = visit([](const auto& m) { return m.requires_curvature; });
   }
   Tangent_tensor operator()(const Face_pose_data& d) const { return visit([&](const auto& m) { return m(d); }); }
@@ -49,13 +60,17 @@ struct Any_pose_metric
 
 /// `GuidanceField` selected by name: curvature, stretch, none.
 struct Any_guidance : internal::Variant_holder<std::variant<No_guidance, Curvature_guidance, Stretch_guidance>> {
-  static constexpr const char* choices = "curvature|stretch|none";
+  /// Every name the constructor takes.
+  static const std::vector<std::string>& names() {
+    static const std::vector<std::string> n = {"curvature", "stretch", "none"};
+    return n;
+  }
   bool requires_curvature = false;
   explicit Any_guidance(const std::string& name) {
     if (name == "none") v = No_guidance();
     else if (name == "curvature") v = Curvature_guidance();
     else if (name == "stretch") v = Stretch_guidance();
-    else internal::unknown_choice("guidance", name, choices);
+    else internal::unknown_choice("guidance", name, names());
     requires_curvature = visit([](const auto& g) { return g.requires_curvature; });
   }
   Eigen::Vector2d operator()(const Face_pose_data& d) const { return visit([&](const auto& g) { return g(d); }); }
@@ -65,7 +80,11 @@ struct Any_guidance : internal::Variant_holder<std::variant<No_guidance, Curvatu
 struct Any_combiner
     : internal::Variant_holder<std::variant<Reference_combiner, Average_combiner, Approximate_maximum_combiner,
                                             Exact_maximum_combiner, Minimum_combiner, Blend_combiner>> {
-  static constexpr const char* choices = "reference|average|max|exact-max|min|blend";
+  /// Every name the constructor takes.
+  static const std::vector<std::string>& names() {
+    static const std::vector<std::string> n = {"reference", "average", "max", "exact-max", "min", "blend"};
+    return n;
+  }
   explicit Any_combiner(const std::string& name, bool conservative = false, double blend = 0.5, unsigned max_passes = 8) {
     if (name == "reference") v = Reference_combiner();
     else if (name == "average") v = Average_combiner();
@@ -73,7 +92,7 @@ struct Any_combiner
     else if (name == "exact-max") v = Exact_maximum_combiner(max_passes);
     else if (name == "min") v = Minimum_combiner(max_passes);
     else if (name == "blend") v = Blend_combiner(blend, max_passes);
-    else internal::unknown_choice("combiner", name, choices);
+    else internal::unknown_choice("combiner", name, names());
   }
   void begin(std::size_t faces) { visit([&](auto& c) { c.begin(faces); }); }
   bool uses_pose(std::size_t pose, unsigned pass) const { return visit([&](const auto& c) { return c.uses_pose(pose, pass); }); }

@@ -52,7 +52,7 @@ public:
   using Primitive = CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VertexPointMap>;
   using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Distance_kernel, Primitive>>;
   Triangle_distance_tree(const TriangleMesh& mesh, VertexPointMap vpm) {
-    m_tree.insert(CGAL::faces(mesh).first, CGAL::faces(mesh).second, mesh, vpm);
+    m_tree.insert(faces(mesh).first, faces(mesh).second, mesh, vpm);
     m_tree.accelerate_distance_queries();
   }
   template <typename Point>
@@ -76,10 +76,10 @@ double mean_distance(const TriangleMesh& from, VertexPointMap vpm, const Tree& t
   std::vector<std::array<Eigen::Vector3d, 3>> triangles;
   std::vector<double> areas;
   double total = 0.;
-  for (auto f : CGAL::faces(from)) {
+  for (auto f : faces(from)) {
     std::array<Eigen::Vector3d, 3> t;
     int k = 0;
-    for (auto v : CGAL::vertices_around_face(CGAL::halfedge(f, from), from)) t[k++] = to_eigen(get(vpm, v));
+    for (auto v : CGAL::vertices_around_face(halfedge(f, from), from)) t[k++] = to_eigen(get(vpm, v));
     areas.push_back(0.5 * (t[1] - t[0]).cross(t[2] - t[0]).norm());
     triangles.push_back(t);
     total += areas.back();
@@ -132,8 +132,8 @@ Surface_distance surface_distance(const TriangleMeshA& a, VertexPointMapA vpm_a,
   d.mean = 0.5 * (internal::mean_distance(a, vpm_a, tree_b, o.samples) + internal::mean_distance(b, vpm_b, tree_a, o.samples));
   if (b_vertex_distances) {
     auto vim = CGAL::get_initialized_vertex_index_map(b);
-    b_vertex_distances->assign(CGAL::num_vertices(b), 0.);
-    for (auto v : CGAL::vertices(b)) (*b_vertex_distances)[get(vim, v)] = tree_a.distance(get(vpm_b, v));
+    b_vertex_distances->assign(num_vertices(b), 0.);
+    for (auto v : vertices(b)) (*b_vertex_distances)[get(vim, v)] = tree_a.distance(get(vpm_b, v));
   }
   return d;
 }
@@ -164,9 +164,9 @@ internal::Distance_mesh triangulate_along_shorter_diagonals(const PolygonMesh& m
     t.add_face(t.add_vertex(t.point(a)), t.add_vertex(t.point(b)), t.add_vertex(t.point(c)));
   };
   std::vector<Mesh::Vertex_index> f_vertices;
-  for (auto f : CGAL::faces(mesh)) {
+  for (auto f : faces(mesh)) {
     f_vertices.clear();
-    for (auto v : CGAL::vertices_around_face(CGAL::halfedge(f, mesh), mesh))
+    for (auto v : CGAL::vertices_around_face(halfedge(f, mesh), mesh))
       f_vertices.push_back(Mesh::Vertex_index(Mesh::size_type(get(vim, v))));
     const auto& q = f_vertices;
     if (q.size() == 4) {

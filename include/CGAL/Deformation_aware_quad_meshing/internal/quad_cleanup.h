@@ -182,7 +182,7 @@ private:
 
   bool read_input() {
     for (auto f : m_input.faces())
-      if (CGAL::degree(f, m_input) != 4) return false;  // only pure quad meshes are cleaned
+      if (degree(f, m_input) != 4) return false;  // only pure quad meshes are cleaned
     const std::size_t nv = m_input.number_of_vertices();
     if (nv != m_input.vertices().size() || m_input.has_garbage()) return false;
     m_point.resize(nv);

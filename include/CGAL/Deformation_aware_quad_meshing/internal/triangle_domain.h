@@ -216,6 +216,15 @@ private:
   }
 };
 
+// BGL's vertices(g) and faces(g), found by argument-dependent lookup as CGAL
+// calls them (a qualified CGAL::faces(g) sees only the overloads declared
+// before this header, so a Polyhedron_3 included later would not be a
+// FaceGraph here), for Triangle_domain, whose members of those names hide them.
+template <typename Graph>
+auto graph_vertices(const Graph& g) { return vertices(g); }
+template <typename Graph>
+auto graph_faces(const Graph& g) { return faces(g); }
+
 /// `Triangle_geometry` with the mesh's descriptors, which the public API
 /// translates at the ends.
 template <typename TriangleMesh>
@@ -229,28 +238,28 @@ struct Triangle_domain : Triangle_geometry {
   template <typename VertexPointMap>
   Triangle_domain(const TriangleMesh& mesh, VertexPointMap vpm) {
     auto vim = CGAL::get_initialized_vertex_index_map(mesh);
-    for (auto v : CGAL::vertices(mesh)) vertices.push_back(v);
+    for (auto v : graph_vertices(mesh)) vertices.push_back(v);
     reference_points.resize(vertices.size());
     for (std::size_t i = 0; i < vertices.size(); ++i) reference_points[get(vim, vertices[i])] = to_eigen(get(vpm, vertices[i]));
     auto fim = CGAL::get_initialized_face_index_map(mesh);
-    check_index_range(vertices.size(), CGAL::num_faces(mesh));
-    faces.resize(CGAL::num_faces(mesh));
+    check_index_range(vertices.size(), num_faces(mesh));
+    faces.resize(num_faces(mesh));
     triangles.resize(faces.size());
-    for (auto f : CGAL::faces(mesh)) {
+    for (auto f : graph_faces(mesh)) {
       const std::size_t fi = get(fim, f);
       faces[fi] = f;
-      auto h = CGAL::halfedge(f, mesh);
-      if (CGAL::next(CGAL::next(CGAL::next(h, mesh), mesh), mesh) != h)
+      auto h = halfedge(f, mesh);
+      if (next(next(next(h, mesh), mesh), mesh) != h)
         throw Input_error("face " + std::to_string(fi) + " is not a triangle: the metric stage needs a triangle mesh");
-      for (int k = 0; k < 3; ++k, h = CGAL::next(h, mesh))
-        triangles[fi][k] = std::uint32_t(get(vim, CGAL::source(h, mesh)));
+      for (int k = 0; k < 3; ++k, h = next(h, mesh))
+        triangles[fi][k] = std::uint32_t(get(vim, source(h, mesh)));
     }
     face_neighbours.resize(faces.size());
-    for (auto f : CGAL::faces(mesh)) {
+    for (auto f : graph_faces(mesh)) {
       const std::size_t fi = get(fim, f);
-      auto h = CGAL::halfedge(f, mesh);
-      for (int k = 0; k < 3; ++k, h = CGAL::next(h, mesh)) {
-        auto g = CGAL::face(CGAL::opposite(h, mesh), mesh);
+      auto h = halfedge(f, mesh);
+      for (int k = 0; k < 3; ++k, h = next(h, mesh)) {
+        auto g = face(opposite(h, mesh), mesh);
         face_neighbours[fi][k] = g == boost::graph_traits<TriangleMesh>::null_face() ? -1 : std::int32_t(get(fim, g));
       }
     }
