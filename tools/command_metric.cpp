@@ -85,7 +85,7 @@ void run_metric(const Metric_options& o, PoseRange& poses, Clock::time_point t0)
   if (!o.report.empty()) {
     nlohmann::json j;
     j["input"] = {{"poses", r.poses}, {"vertices", r.vertices}, {"faces", r.faces}};
-    for (std::size_t i = 0; i < poses.number_of_poses(); ++i) j["input"]["files"].push_back(poses.pose_name(i));
+    j["input"]["files"] = pose_files(poses);
     j["options"] = choices_json(o);
     j["options"]["threads"] = o.threads;
     j["timings_s"] = {{"load", load_s}, {"metric", r.seconds_total}, {"curvature", r.seconds_curvature},

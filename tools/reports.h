@@ -45,8 +45,9 @@ inline nlohmann::json measures_json(const CGAL::Deformation_aware_quad_meshing::
   return j;
 }
 
-/// The pose files of a set, in pose order.
-inline std::vector<std::string> pose_files(const CGAL::Deformation_aware_quad_meshing::Pose_set<>& poses) {
+/// The pose files of a pose range (`Pose_set`, `Pose_file_sequence`), in pose order.
+template <typename PoseRange>
+std::vector<std::string> pose_files(const PoseRange& poses) {
   std::vector<std::string> files;
   for (std::size_t i = 0; i < poses.number_of_poses(); ++i) files.push_back(poses.pose_name(i));
   return files;
