@@ -182,3 +182,46 @@ TEST(NamedParameters, ChainsMixTheirOwnAndCgalsParametersAndGiveWhatNestingGives
     if (same) same = unseeded.point(v) == chained.point(v);
   EXPECT_FALSE(same) << "random_seed in the chain was not read";
 }
+
+TEST(PoseRepair, DirtySharedSetRemeshesAsTheCleanOneInEveryPose) {
+  // The test: a shared set dirtied alike in every pose
+  // (write_dirty_pose_files), read with repair, gives a valid quad mesh whose
+  // evaluation in every pose matches that of the clean set's mesh.
+  const std::string data = shared_data_dir();
+  if (data.empty()) GTEST_SKIP() << "../shared/data is absent";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "daqm_test_repair_e2e";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const Dirty_pose_files files = write_dirty_pose_files(DAQM::read_pose_set({data + "/cube"}), dir.string());
+  DAQM::Pose_repair_report report;
+  const Poses clean = DAQM::read_pose_set(files.clean, 2), repaired = DAQM::read_pose_set(files.dirty, 2, &report);
+  std::filesystem::remove_all(dir);
+  EXPECT_TRUE(report.changed());
+  auto run = [](const Poses& poses) {
+    Mesh quad;
+    const auto result = DAQM::quadrangulate_poses(poses.reference_mesh(), poses, quad,
+                                                  DAQM::parameters::number_of_output_faces(3000.)
+                                                      .extremal_combiner(DAQM::Any_combiner("max"))
+                                                      .number_of_threads(2));
+    return std::make_pair(quad, DAQM::evaluate_quad_mesh(poses.reference_mesh(), poses, quad, result.embedding,
+                                                         DAQM::parameters::number_of_threads(2)));
+  };
+  const auto [clean_quad, clean_e] = run(clean);
+  const auto [repaired_quad, repaired_e] = run(repaired);
+  const DAQM::Mesh_element_counts& c = repaired_e.counts;
+  EXPECT_EQ(c.quads, c.faces);
+  EXPECT_EQ(c.non_manifold_edges + c.non_manifold_vertices, 0u);
+  EXPECT_EQ(c.euler_characteristic, clean_e.counts.euler_characteristic);
+  EXPECT_EQ(c.boundary_edges, 0u);
+  EXPECT_NEAR(double(c.faces), double(clean_e.counts.faces), 0.01 * double(clean_e.counts.faces));
+  ASSERT_EQ(repaired_e.poses.size(), clean_e.poses.size());
+  for (std::size_t i = 0; i < clean_e.poses.size(); ++i) {
+    const DAQM::Pose_evaluation &r = repaired_e.poses[i], &k = clean_e.poses[i];
+    std::cout << "pose " << i << ": Hausdorff / diagonal " << r.hausdorff_relative << " (clean " << k.hausdorff_relative
+              << "), mean " << r.mean_distance_relative << " (" << k.mean_distance_relative << "), scaled Jacobian p5 "
+              << r.shape.scaled_jacobian_p5 << " (" << k.shape.scaled_jacobian_p5 << ")\n";
+    EXPECT_NEAR(r.hausdorff_relative, k.hausdorff_relative, 0.01 * k.hausdorff_relative) << "pose " << i;
+    EXPECT_NEAR(r.mean_distance_relative, k.mean_distance_relative, 0.01 * k.mean_distance_relative) << "pose " << i;
+    EXPECT_NEAR(r.shape.scaled_jacobian_p5, k.shape.scaled_jacobian_p5, 0.01) << "pose " << i;
+  }
+}

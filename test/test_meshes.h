@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <random>
@@ -138,6 +140,73 @@ inline std::string shared_data_dir() {
   for (const char* c : {static_cast<const char*>(std::getenv("DAQM_DATA_DIR")), DAQM_DEFAULT_DATA_DIR})
     if (c && std::filesystem::is_directory(c)) return c;
   return {};
+}
+
+/// Pose i as OBJ text with the face list `faces` (indices of `points`).
+inline void write_obj(const std::string& file, const std::vector<Point>& points, const std::vector<std::array<std::size_t, 3>>& faces) {
+  std::ofstream out(file);
+  out.precision(17);
+  for (const Point& p : points) out << "v " << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+  for (const auto& f : faces) out << "f " << f[0] + 1 << ' ' << f[1] + 1 << ' ' << f[2] + 1 << '\n';
+}
+
+inline std::vector<std::array<std::size_t, 3>> face_list(const Mesh& m) {
+  std::vector<std::array<std::size_t, 3>> faces;
+  for (Face f : m.faces()) {
+    std::array<std::size_t, 3> t{};
+    std::size_t k = 0;
+    for (Vertex v : CGAL::vertices_around_face(m.halfedge(f), m)) t[k++] = std::size_t(v);
+    faces.push_back(t);
+  }
+  return faces;
+}
+
+/// A pose set written twice, clean and dirty. Clean: the set and a copy of it
+/// whose vertex `far` lies on the set's vertex `touch` in every pose (two
+/// pieces touching at a point, by two vertices). Dirty, the same way in every
+/// file: the touching vertex shared (a pinched, non-manifold vertex), a
+/// duplicate of a vertex used by one face, a face on that vertex and its
+/// duplicate (zero area, degenerate once merged), a flipped face, a repeated
+/// face and an unused vertex.
+struct Dirty_pose_files {
+  std::vector<std::string> clean, dirty;
+  std::size_t touch = 0, far = 0;  // far: in the copy, vertex n + far of the clean files
+};
+
+inline Dirty_pose_files write_dirty_pose_files(const Poses& set, const std::string& dir) {
+  const Mesh& m = set.reference_mesh();
+  const std::size_t n = m.number_of_vertices(), a = 7;
+  Dirty_pose_files out;
+  out.far = n - 1;
+  const std::vector<std::array<std::size_t, 3>> faces = face_list(m);
+  std::vector<std::array<std::size_t, 3>> dirty = faces, clean = faces;
+  for (const auto& f : faces) {
+    std::array<std::size_t, 3> g{f[0] + n, f[1] + n, f[2] + n}, pinched = g;
+    for (std::size_t& v : pinched)
+      if (v == out.far + n) v = out.touch;
+    clean.push_back(g);
+    dirty.push_back(pinched);
+  }
+  const std::size_t duplicate = 2 * n;
+  std::size_t with_a = 0;
+  while (std::find(dirty[with_a].begin(), dirty[with_a].end(), a) == dirty[with_a].end()) ++with_a;
+  for (std::size_t& v : dirty[with_a])
+    if (v == a) v = duplicate;
+  dirty.push_back({a, duplicate, dirty[with_a][0] == duplicate ? dirty[with_a][1] : dirty[with_a][0]});
+  std::swap(dirty[40][1], dirty[40][2]);
+  dirty.push_back(dirty[100]);
+  for (std::size_t i = 0; i < set.number_of_poses(); ++i) {
+    std::vector<Point> p = set.positions(i);
+    const Eigen::Vector3d shift = eig(p[out.touch]) - eig(p[out.far]);
+    for (std::size_t v = 0; v < n; ++v) p.push_back(pt(eig(p[v]) + shift));
+    out.clean.push_back((std::filesystem::path(dir) / ("clean" + std::to_string(i) + ".obj")).string());
+    write_obj(out.clean.back(), p, clean);
+    p.push_back(p[a]);
+    p.push_back(Point(double(i), 5., 5.));
+    out.dirty.push_back((std::filesystem::path(dir) / ("dirty" + std::to_string(i) + ".obj")).string());
+    write_obj(out.dirty.back(), p, dirty);
+  }
+  return out;
 }
 
 /// The folders of `names` present in the shared test data `dir` (all seven sets by default).

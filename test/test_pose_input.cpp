@@ -7,6 +7,7 @@
 #include <CGAL/IO/PLY.h>
 
 #include <fstream>
+#include <map>
 #include <random>
 
 using namespace daqm_test;
@@ -263,6 +264,98 @@ TEST(PoseInput, FileSequenceStreamsTheSameMetricAsTheInMemorySet) {
     EXPECT_NE(std::string(e.what()).find("pose 2"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("0002.obj"), std::string::npos) << e.what();
   }
+}
+
+namespace {
+
+// Faces as vertex triples turned to start at their smallest vertex, sorted.
+std::vector<std::array<std::size_t, 3>> canonical(std::vector<std::array<std::size_t, 3>> faces) {
+  for (auto& f : faces) std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
+  std::sort(faces.begin(), faces.end());
+  return faces;
+}
+
+} // namespace
+
+TEST(PoseRepair, EveryKindOfDirtIsUndoneAlikeInEveryPose) {
+  Temp_dir dir("repair");
+  const Poses arm = DAQM::make_arm_poses(3);
+  const Dirty_pose_files files = write_dirty_pose_files(arm, dir.path.string());
+  const std::size_t n = arm.reference_mesh().number_of_vertices(), touch = files.touch, far = files.far;
+  const std::vector<std::string>& clean_files = files.clean, &dirty_files = files.dirty;
+  // Without the repair: refused, and the message says what would help.
+  EXPECT_NE(error_of(dirty_files).find("--repair"), std::string::npos) << error_of(dirty_files);
+
+  DAQM::Pose_repair_report report;
+  const Poses repaired = DAQM::read_pose_set(dirty_files, 2, &report);
+  EXPECT_EQ(report.merged_vertices, 2u);  // the duplicate, and the copy's `far` onto `touch`
+  EXPECT_EQ(report.degenerate_faces, 1u);
+  EXPECT_EQ(report.duplicate_faces, 1u);
+  EXPECT_EQ(report.reoriented_faces, 1u);
+  EXPECT_EQ(report.split_vertices, 1u);  // the pinch
+  EXPECT_EQ(report.unreferenced_vertices, 1u);
+  EXPECT_TRUE(report.changed());
+  EXPECT_NE(report.summary().find("1 face reoriented"), std::string::npos) << report.summary();
+
+  // The repaired set is the clean one, renumbered: the same vertices in every
+  // pose (matched by their positions in all poses) and the same oriented faces.
+  const Poses clean = DAQM::read_pose_set(clean_files);
+  ASSERT_EQ(repaired.reference_mesh().number_of_vertices(), clean.reference_mesh().number_of_vertices());
+  ASSERT_EQ(repaired.reference_mesh().number_of_faces(), clean.reference_mesh().number_of_faces());
+  auto key = [](const Poses& s, std::size_t v) {
+    std::vector<double> k;
+    for (std::size_t i = 0; i < s.number_of_poses(); ++i)
+      for (int c = 0; c < 3; ++c) k.push_back(s.positions(i)[v][c]);
+    return k;
+  };
+  std::map<std::vector<double>, std::size_t> clean_vertex;
+  for (std::size_t v = 0; v < clean.reference_mesh().number_of_vertices(); ++v) clean_vertex.emplace(key(clean, v), v);
+  // Two clean vertices share their positions in every pose (where the copy touches): either may match.
+  std::vector<std::size_t> to_clean(repaired.reference_mesh().number_of_vertices());
+  std::vector<char> taken(to_clean.size(), 0);
+  for (std::size_t v = 0; v < to_clean.size(); ++v) {
+    const auto it = clean_vertex.find(key(repaired, v));
+    ASSERT_NE(it, clean_vertex.end()) << "repaired vertex " << v << " is no clean vertex";
+    to_clean[v] = it->second == touch && taken[touch] ? far + n : it->second;
+    taken[to_clean[v]] = 1;
+  }
+  std::vector<std::array<std::size_t, 3>> mapped;
+  for (auto f : face_list(repaired.reference_mesh())) mapped.push_back({to_clean[f[0]], to_clean[f[1]], to_clean[f[2]]});
+  std::vector<std::array<std::size_t, 3>> clean_mapped = face_list(clean.reference_mesh());
+  // Where the two pieces touch, which piece got the copy is the repair's choice: compare with it either way.
+  auto swapped = clean_mapped;
+  for (auto& f : swapped)
+    for (std::size_t& v : f) v = v == touch ? far + n : v == far + n ? touch : v;
+  EXPECT_TRUE(canonical(mapped) == canonical(clean_mapped) || canonical(mapped) == canonical(swapped));
+
+  // Streamed, the same repair.
+  DAQM::Pose_repair_report streamed_report;
+  DAQM::Pose_file_sequence<> sequence(dirty_files, &streamed_report);
+  EXPECT_EQ(streamed_report.summary(), report.summary());
+  EXPECT_EQ(face_list(sequence.reference_mesh()), face_list(repaired.reference_mesh()));
+  for (std::size_t i = 0; i < repaired.number_of_poses(); ++i)
+    sequence.visit_pose(i, [&](const auto& map) {
+      for (Vertex v : repaired.reference_mesh().vertices()) ASSERT_EQ(get(map, v), repaired.positions(i)[std::size_t(v)]);
+    });
+}
+
+TEST(PoseRepair, VerticesCoincidentOnlyInPoseZeroStayApart) {
+  // The mouth's lips are separate vertices at one point in pose 0 that part
+  // later: merging them (as a one-pose repair would) would sew the mouth shut.
+  Temp_dir dir("repair_mouth");
+  const Poses mouth = DAQM::make_mouth_poses(3);
+  DAQM::write_pose_set(mouth, dir.path.string());
+  DAQM::Pose_repair_report report;
+  const Poses repaired = DAQM::read_pose_set({dir.path.string()}, 0, &report);
+  EXPECT_GT(report.coincident_kept_apart, 0u);
+  EXPECT_FALSE(report.changed()) << report.summary();
+  EXPECT_EQ(repaired.reference_mesh().number_of_vertices(), mouth.reference_mesh().number_of_vertices());
+  EXPECT_EQ(face_list(repaired.reference_mesh()), face_list(mouth.reference_mesh()));
+  // Pose 0 alone has nothing to tell them apart: they are merged.
+  DAQM::Pose_repair_report one;
+  DAQM::read_pose_set({(dir.path / DAQM::pose_file_name(0, 3, ".obj")).string()}, 0, &one);
+  EXPECT_GT(one.merged_vertices, 0u);
+  EXPECT_LE(one.merged_vertices, report.coincident_kept_apart);
 }
 
 namespace {

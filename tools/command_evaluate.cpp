@@ -15,9 +15,8 @@ namespace DAQM = CGAL::Deformation_aware_quad_meshing;
 namespace daqm_tool {
 namespace {
 
-struct Evaluate_options {
+struct Evaluate_options : Pose_input {
   std::string quad, report, csv, colors;
-  std::vector<std::string> poses;
   double max_distance = 0.01, error_bound = 1e-4;
   int threads = 0;
   bool quiet = false;
@@ -37,8 +36,8 @@ Mesh read_quad_mesh(const std::string& file) {
   return m;
 }
 
-void run_evaluate(const Evaluate_options& o) {
-  const DAQM::Pose_set<> poses = DAQM::read_pose_set(o.poses, o.threads);
+void run_evaluate(Evaluate_options& o) {
+  const DAQM::Pose_set<> poses = o.read_poses(o.threads);
   const Mesh quad = read_quad_mesh(o.quad);
   Progress_line progress(!o.quiet);
   const DAQM::Quad_mesh_evaluation e = DAQM::evaluate_quad_mesh(
@@ -55,6 +54,7 @@ void run_evaluate(const Evaluate_options& o) {
     nlohmann::json j;
     j["quad"] = counts_json(e.counts);
     j["quad"]["file"] = o.quad;
+    if (o.repair) j["repair"] = repair_json(o);
     add_evaluation(j, e, files);
     write_report(o.report, j);
   }
@@ -83,7 +83,7 @@ void add_evaluate_command(CLI::App& app) {
   auto o = std::make_shared<Evaluate_options>();
   auto* cmd = app.add_subcommand("evaluate", "Distances and quad shape of a quad mesh on pose 0, deformed into every pose");
   cmd->add_option("--quad", o->quad, "Quad (or any polygon) mesh lying on pose 0; vertices are located by closest point")->required();
-  cmd->add_option("poses", o->poses, "Pose files (pose 0 first), a folder of them, or a .txt list")->required();
+  add_pose_input_options(cmd, *o);
   cmd->add_option("--report", o->report, "JSON report")->check(writable_file());
   cmd->add_option("--csv", o->csv, "CSV, one row per pose")->check(writable_file());
   cmd->add_option("--colors", o->colors, "Folder for every input pose as PLY with its per-vertex distance to the quad mesh")->check(writable_folder());

@@ -51,8 +51,8 @@ void write_fields_ply(const std::string& file, const DAQM::Quadrangulation_field
   if (!CGAL::IO::write_PLY(out, m)) throw DAQM::Input_error("failed writing " + file);
 }
 
-void run_fields(const Fields_options& o) {
-  const DAQM::Pose_set<> poses = DAQM::read_pose_set(o.poses, o.threads);
+void run_fields(Fields_options& o) {
+  const DAQM::Pose_set<> poses = o.read_poses(o.threads);
   Progress_line progress(!o.quiet);
   Mesh quad;
   const auto result = run_pipeline(o, poses.reference_mesh(), poses, quad, false, true, progress);
@@ -62,6 +62,7 @@ void run_fields(const Fields_options& o) {
   const auto& ip = r.integer_parametrization;
   if (!o.out.empty()) write_fields_ply(o.out, result.fields);
   nlohmann::json j;
+  if (o.repair) j["repair"] = repair_json(o);
   j["lattice_scale"] = r.position_field.lattice_scale;
   j["refinement_levels"] = r.refinement_levels;
   j["levels"] = c.levels;

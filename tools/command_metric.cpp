@@ -19,8 +19,7 @@ namespace DAQM = CGAL::Deformation_aware_quad_meshing;
 namespace daqm_tool {
 namespace {
 
-struct Metric_options : Metric_choices {
-  std::vector<std::string> poses;
+struct Metric_options : Metric_choices, Pose_input {
   std::string out, report;
   bool quiet = false, stream = false;
   int threads = 0;
@@ -86,6 +85,7 @@ void run_metric(const Metric_options& o, PoseRange& poses, Clock::time_point t0)
     nlohmann::json j;
     j["input"] = {{"poses", r.poses}, {"vertices", r.vertices}, {"faces", r.faces}};
     j["input"]["files"] = pose_files(poses);
+    if (o.repair) j["input"]["repair"] = repair_json(o);
     j["options"] = choices_json(o);
     j["options"]["threads"] = o.threads;
     j["timings_s"] = {{"load", load_s}, {"metric", r.seconds_total}, {"curvature", r.seconds_curvature},
@@ -119,13 +119,13 @@ void run_metric(const Metric_options& o, PoseRange& poses, Clock::time_point t0)
   if (!o.out.empty()) std::cout << std::setw(34) << "fields written to" << o.out << '\n';
 }
 
-void run_metric(const Metric_options& o) {
+void run_metric(Metric_options& o) {
   const auto t0 = Clock::now();
   if (o.stream) {
-    DAQM::Pose_file_sequence<> poses(o.poses);
+    DAQM::Pose_file_sequence<> poses = o.pose_sequence();
     run_metric(o, poses, t0);
   } else {
-    DAQM::Pose_set<> poses = DAQM::read_pose_set(o.poses, o.threads);
+    DAQM::Pose_set<> poses = o.read_poses(o.threads);
     run_metric(o, poses, t0);
   }
 }
@@ -136,7 +136,7 @@ void add_metric_command(CLI::App& app) {
   auto o = std::make_shared<Metric_options>();
   auto* cmd = app.add_subcommand("metric", "Combine the pose metrics on pose 0 into an extremal metric and an "
                                            "orientation guidance field (paper sections 4 and 5)");
-  cmd->add_option("poses", o->poses, "Pose files (pose 0 first), a folder of them, or a .txt list")->required();
+  add_pose_input_options(cmd, *o);
   add_metric_choice_options(cmd, *o);
   cmd->add_option("--out", o->out, "Field file (PLY) with per-face g_xx..g_zz and d_x d_y d_z d_w")->check(writable_file());
   cmd->add_option("--report", o->report, "JSON report")->check(writable_file());

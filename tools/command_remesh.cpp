@@ -32,9 +32,9 @@ void write_mesh(const std::string& file, const Mesh& m) {
     throw DAQM::Input_error("cannot write " + file);
 }
 
-void run_remesh(const Remesh_options& o) {
+void run_remesh(Remesh_options& o) {
   const auto t0 = Clock::now();
-  const DAQM::Pose_set<> poses = DAQM::read_pose_set(o.poses, o.threads);
+  const DAQM::Pose_set<> poses = o.read_poses(o.threads);
   const double load_s = std::chrono::duration<double>(Clock::now() - t0).count();
   const Mesh& ref = poses.reference_mesh();
 
@@ -66,6 +66,7 @@ void run_remesh(const Remesh_options& o) {
   if (!o.report.empty()) {
     nlohmann::json j;
     j["input"] = {{"poses", poses.number_of_poses()}, {"vertices", ref.number_of_vertices()}, {"faces", ref.number_of_faces()}};
+    if (o.repair) j["input"]["repair"] = repair_json(o);
     j["options"] = choices_json(o);
     j["options"].update({{"faces", o.faces}, {"quad_dominant", o.quad_dominant}, {"crease", o.crease}, {"seed", o.seed},
                          {"threads", o.threads}});

@@ -2,6 +2,7 @@
 #ifndef DAQM_TOOLS_COMMANDS_H
 #define DAQM_TOOLS_COMMANDS_H
 
+#include <CGAL/Deformation_aware_quad_meshing/pose_set.h>
 #include <CGAL/Deformation_aware_quad_meshing/runtime_selection.h>
 
 #include <CLI/CLI.hpp>
@@ -18,6 +19,38 @@ void add_metric_command(CLI::App& app);
 void add_remesh_command(CLI::App& app);
 void add_fields_command(CLI::App& app);
 void add_evaluate_command(CLI::App& app);
+
+/// The pose files a command reads, and whether they are repaired: one
+/// definition for every command that reads poses.
+struct Pose_input {
+  std::vector<std::string> poses;
+  bool repair = false;
+  /// What the repair changed, once the poses are read with it.
+  CGAL::Deformation_aware_quad_meshing::Pose_repair_report repair_report;
+
+  CGAL::Deformation_aware_quad_meshing::Pose_set<> read_poses(int threads) {
+    auto set = CGAL::Deformation_aware_quad_meshing::read_pose_set(poses, threads, repair ? &repair_report : nullptr);
+    print_repair();
+    return set;
+  }
+  CGAL::Deformation_aware_quad_meshing::Pose_file_sequence<> pose_sequence() {
+    CGAL::Deformation_aware_quad_meshing::Pose_file_sequence<> sequence(poses, repair ? &repair_report : nullptr);
+    print_repair();
+    return sequence;
+  }
+
+private:
+  void print_repair() const {
+    if (repair) std::printf("%-32s%s\n", "repair of the input", repair_report.summary().c_str());
+  }
+};
+
+inline void add_pose_input_options(CLI::App* cmd, Pose_input& o) {
+  cmd->add_option("poses", o.poses, "Pose files (pose 0 first), a folder of them, or a .txt list")->required();
+  cmd->add_flag("--repair", o.repair,
+                "Repair a dirty reference alike in every pose: merge vertices coincident in every pose, drop degenerate, "
+                "repeated and unused elements, orient, split non-manifold vertices");
+}
 
 /// The metric, combiner and guidance by name, with the policies' own
 /// arguments: what every command that runs the metric stage takes.
@@ -51,8 +84,7 @@ inline void add_metric_choice_options(CLI::App* cmd, Metric_choices& o) {
 }
 
 /// Options shared by the commands that run the whole pipeline.
-struct Pipeline_options : Metric_choices {
-  std::vector<std::string> poses;
+struct Pipeline_options : Metric_choices, Pose_input {
   double faces = 1000., face_tolerance = 0.02, crease = 0., guidance_weight = 1.;
   int threads = 0, iterations = 20, relax = 10;
   unsigned seed = 0;
@@ -60,7 +92,7 @@ struct Pipeline_options : Metric_choices {
 };
 
 inline void add_pipeline_options(CLI::App* cmd, Pipeline_options& o) {
-  cmd->add_option("poses", o.poses, "Pose files (pose 0 first), a folder of them, or a .txt list")->required();
+  add_pose_input_options(cmd, o);
   cmd->add_option("--faces", o.faces, "Faces of the final quad mesh")->capture_default_str()->check(CLI::Range(1., 1e9));
   cmd->add_option("--face-tolerance", o.face_tolerance, "Relative distance of the face count from --faces at which the sizing stops")
       ->capture_default_str()->check(CLI::Range(0., 0.5));

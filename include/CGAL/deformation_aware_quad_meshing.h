@@ -5,6 +5,7 @@
 
 #include <CGAL/Deformation_aware_quad_meshing/parameters.h>
 #include <CGAL/Deformation_aware_quad_meshing/tangent_tensor.h>
+#include <CGAL/Deformation_aware_quad_meshing/pose_repair.h>
 #include <CGAL/Deformation_aware_quad_meshing/pose_set.h>
 #include <CGAL/Deformation_aware_quad_meshing/jacobian_field.h>
 #include <CGAL/Deformation_aware_quad_meshing/curvature.h>

@@ -9,6 +9,7 @@
 #include <CGAL/Deformation_aware_quad_meshing/internal/mesh_file_reader.h>
 #include <CGAL/Deformation_aware_quad_meshing/internal/obj_pose_reader.h>
 #include <CGAL/Deformation_aware_quad_meshing/internal/parallel.h>
+#include <CGAL/Deformation_aware_quad_meshing/pose_repair.h>
 
 #include <algorithm>
 #include <array>
@@ -16,6 +17,7 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -113,8 +115,15 @@ inline void require_file(const std::string& file, const std::string& what) {
   if (!std::filesystem::exists(file)) throw Input_error(what + " (" + file + "): file not found");
 }
 
+/// What the messages about repairable input add.
+inline const char* repair_hint() {
+  return "; reading with repair (daqm: --repair; the library: read_pose_set() with a Pose_repair_report) fixes that alike "
+         "in every pose";
+}
+
+/// `repairing`: faces that use a vertex twice are let through (the repair removes them).
 template <typename Point>
-Polygon_soup<Point> read_soup(const std::string& file, const std::string& what) {
+Polygon_soup<Point> read_soup(const std::string& file, const std::string& what, bool repairing = false) {
   Polygon_soup<Point> soup;
   require_file(file, what);
   const std::string extension = lowercase_extension(file);
@@ -160,9 +169,9 @@ Polygon_soup<Point> read_soup(const std::string& file, const std::string& what) 
       if (face[k] >= soup.points.size())
         throw Input_error(what + " (" + file + "): face " + std::to_string(f) + " refers to vertex " +
                           std::to_string(face[k]) + " but the file has " + std::to_string(soup.points.size()) + " vertices");
-      if (face[k] == face[(k + 1) % 3])
+      if (face[k] == face[(k + 1) % 3] && !repairing)
         throw Input_error(what + " (" + file + "): face " + std::to_string(f) + " uses vertex " +
-                          std::to_string(face[k]) + " twice");
+                          std::to_string(face[k]) + " twice" + repair_hint());
     }
   }
   return soup;
@@ -190,8 +199,8 @@ CGAL::Surface_mesh<Point> reference_mesh_from_soup(const Polygon_soup<Point>& re
       std::ostringstream s;
       s << where << ": face " << f << " (" << t[0] << ' ' << t[1] << ' ' << t[2]
         << ") makes the mesh non-manifold or inconsistently oriented (an edge used by more than two faces, "
-           "twice in one direction, or a duplicated face); repair it first, e.g. with "
-           "CGAL::Polygon_mesh_processing::orient_polygon_soup";
+           "twice in one direction, or a duplicated face)"
+        << repair_hint();
       throw Input_error(s.str());
     }
   }
@@ -223,9 +232,9 @@ void check_same_connectivity(const Polygon_soup<Point>& ref, const std::string& 
 /// through the faster `Obj_pose_reader`.
 template <typename Point>
 std::vector<Point> read_pose_positions(const std::string& file, const Polygon_soup<Point>& ref, const std::string& ref_file,
-                                       const std::string& what) {
+                                       const std::string& what, bool repairing = false) {
   if (lowercase_extension(file) != ".obj") {
-    Polygon_soup<Point> soup = read_soup<Point>(file, what);
+    Polygon_soup<Point> soup = read_soup<Point>(file, what, repairing);
     check_same_connectivity(ref, ref_file, soup, what + " (" + file + ")");
     return std::move(soup.points);
   }
@@ -278,6 +287,25 @@ inline std::vector<std::string> expand_pose_arguments(const std::vector<std::str
   return out;
 }
 
+namespace internal {
+inline std::string pose_label(std::size_t i) { return i == 0 ? "reference pose 0" : "pose " + std::to_string(i); }
+
+/// The repair of the reference soup, with `later_pose(i)` giving the input
+/// positions of pose i >= 1 when they are needed (see `Pose_soup_repair`).
+template <typename Point, typename LaterPose>
+Pose_soup_repair repair_reference(const Polygon_soup<Point>& ref, const std::string& ref_file, std::size_t poses,
+                                  const LaterPose& later_pose) {
+  return Pose_soup_repair(ref.points, ref.faces, pose_label(0) + " (" + ref_file + ")", [&](const auto& f) {
+    for (std::size_t i = 1; i < poses; ++i) f(later_pose(i));
+  });
+}
+
+template <typename Point>
+Polygon_soup<Point> repaired_soup(const Polygon_soup<Point>& ref, const Pose_soup_repair& r) {
+  return {r.apply(ref.points), r.faces};
+}
+} // namespace internal
+
 /// \ingroup PkgDAQMRef
 /// Reads pose files (pose 0 first) into a `Pose_set` and validates them:
 /// readable, triangles only, finite coordinates, same vertex count and the
@@ -286,12 +314,24 @@ inline std::vector<std::string> expand_pose_arguments(const std::vector<std::str
 /// bad poses, the first). The poses after pose 0 are read on `threads`
 /// worker threads (0: all cores); OBJ poses by a reader that takes only their
 /// positions and compares their face lines with the reference's as it goes.
+///
+/// With `repair`, a reference that is not a manifold oriented mesh is
+/// repaired instead of refused, and the same vertex map is applied to every
+/// pose, so that the poses still correspond: vertices at the same point in
+/// every pose are merged (coincident in pose 0 only, as the lips of a mouth
+/// that opens later, they are kept apart), faces left with fewer than three
+/// distinct vertices and repeated faces are removed, each connected piece is
+/// oriented as most of its faces are, non-manifold vertices and edges are
+/// split (`CGAL::Polygon_mesh_processing::orient_polygon_soup()`), and
+/// vertices no face uses are dropped. What changed is written to `*repair`.
+/// Every pose must still have the (unrepaired) face list of pose 0's file.
+/// Faces of zero area on three distinct vertices are kept: the pipeline
+/// takes their metric from their neighbours.
 template <typename Point = CGAL::Epick::Point_3>
-Pose_set<Point> read_pose_set(const std::vector<std::string>& pose_arguments, int threads = 0) {
+Pose_set<Point> read_pose_set(const std::vector<std::string>& pose_arguments, int threads = 0,
+                              Pose_repair_report* repair = nullptr) {
   const std::vector<std::string> files = expand_pose_arguments(pose_arguments);
-  auto what = [&](std::size_t i) { return std::string(i == 0 ? "reference pose 0" : "pose " + std::to_string(i)); };
-  internal::Polygon_soup<Point> ref = internal::read_soup<Point>(files[0], what(0));
-  Pose_set<Point> set(internal::reference_mesh_from_soup(ref, what(0) + " (" + files[0] + ")"), files[0]);
+  internal::Polygon_soup<Point> ref = internal::read_soup<Point>(files[0], internal::pose_label(0), repair != nullptr);
   // The later poses in parallel, each into its own slot; the error reported
   // is that of the first bad pose, whatever the thread count.
   std::vector<std::vector<Point>> positions(files.size());
@@ -300,7 +340,7 @@ Pose_set<Point> read_pose_set(const std::vector<std::string>& pose_arguments, in
     internal::parallel_for_each_index(files.size(), threads, [&](std::size_t i) {
       if (i == 0) return;
       try {
-        positions[i] = internal::read_pose_positions(files[i], ref, files[0], what(i));
+        positions[i] = internal::read_pose_positions(files[i], ref, files[0], internal::pose_label(i), repair != nullptr);
       } catch (...) {
         errors[i] = std::current_exception();
       }
@@ -308,6 +348,14 @@ Pose_set<Point> read_pose_set(const std::vector<std::string>& pose_arguments, in
   });
   for (const std::exception_ptr& e : errors)
     if (e) std::rethrow_exception(e);
+  if (repair) {
+    const internal::Pose_soup_repair r =
+        internal::repair_reference(ref, files[0], files.size(), [&](std::size_t i) -> const std::vector<Point>& { return positions[i]; });
+    ref = internal::repaired_soup(ref, r);
+    for (std::size_t i = 1; i < files.size(); ++i) positions[i] = r.apply(positions[i]);
+    *repair = r.report;
+  }
+  Pose_set<Point> set(internal::reference_mesh_from_soup(ref, internal::pose_label(0) + " (" + files[0] + ")"), files[0]);
   for (std::size_t i = 1; i < files.size(); ++i) set.add_pose(std::move(positions[i]), files[i]);
   return set;
 }
@@ -317,16 +365,29 @@ Pose_set<Point> read_pose_set(const std::vector<std::string>& pose_arguments, in
 /// A `PoseRange` that reads pose i from its file at every visit, validated
 /// like `read_pose_set()`: memory holds the reference and one pose, whatever
 /// the number of frames (multi-pass combiners read the files once per pass).
+/// With `repair`, repaired as `read_pose_set()` does; deciding which vertices
+/// coincide in every pose then reads the later poses once more, if some
+/// share a point in pose 0.
 template <typename Point = CGAL::Epick::Point_3>
 class Pose_file_sequence {
 public:
   using Mesh = CGAL::Surface_mesh<Point>;
   using Pose_point_map = typename Pose_set<Point>::Pose_point_map;
 
-  explicit Pose_file_sequence(const std::vector<std::string>& pose_arguments)
+  explicit Pose_file_sequence(const std::vector<std::string>& pose_arguments, Pose_repair_report* repair = nullptr)
       : m_files(expand_pose_arguments(pose_arguments)),
-        m_reference_soup(internal::read_soup<Point>(m_files[0], "reference pose 0")),
-        m_reference(internal::reference_mesh_from_soup(m_reference_soup, "reference pose 0 (" + m_files[0] + ")"), m_files[0]) {}
+        m_reference_soup(internal::read_soup<Point>(m_files[0], internal::pose_label(0), repair != nullptr)) {
+    internal::Polygon_soup<Point> reference = m_reference_soup;
+    if (repair) {
+      m_repair.emplace(internal::repair_reference(m_reference_soup, m_files[0], m_files.size(), [&](std::size_t i) {
+        return internal::read_pose_positions(m_files[i], m_reference_soup, m_files[0], internal::pose_label(i), true);
+      }));
+      reference = internal::repaired_soup(m_reference_soup, *m_repair);
+      *repair = m_repair->report;
+    }
+    m_reference = Pose_set<Point>(
+        internal::reference_mesh_from_soup(reference, internal::pose_label(0) + " (" + m_files[0] + ")"), m_files[0]);
+  }
 
   std::size_t number_of_poses() const { return m_files.size(); }
   const std::string& pose_name(std::size_t i) const { return m_files[i]; }
@@ -336,13 +397,15 @@ public:
   template <typename F>
   void visit_pose(std::size_t i, F&& f) const {
     if (i == 0) return f(m_reference.pose_point_map(0));
-    m_buffer = internal::read_pose_positions(m_files[i], m_reference_soup, m_files[0], "pose " + std::to_string(i));
+    m_buffer = internal::read_pose_positions(m_files[i], m_reference_soup, m_files[0], internal::pose_label(i), m_repair.has_value());
+    if (m_repair) m_buffer = m_repair->apply(m_buffer);
     f(Pose_point_map{&m_buffer});
   }
 
 private:
   std::vector<std::string> m_files;
-  internal::Polygon_soup<Point> m_reference_soup;
+  internal::Polygon_soup<Point> m_reference_soup;  // as read: the later poses are checked against it
+  std::optional<internal::Pose_soup_repair> m_repair;
   Pose_set<Point> m_reference;
   mutable std::vector<Point> m_buffer;
 };
