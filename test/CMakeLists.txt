@@ -1,9 +1,16 @@
 find_package(GTest REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # gltf_io.h
 # One executable: CGAL headers make every translation unit slow to compile.
 add_executable(daqm_tests test_jacobian_metric.cpp test_combiners.cpp test_pose_input.cpp test_end_to_end.cpp
   test_cross_field.cpp test_quad_mesh.cpp test_integer_parametrization.cpp test_quad_cleanup.cpp test_evaluation.cpp
   test_face_graphs.cpp)
-target_link_libraries(daqm_tests PRIVATE Deformation_aware_quad_meshing GTest::gtest_main)
+target_link_libraries(daqm_tests PRIVATE Deformation_aware_quad_meshing GTest::gtest_main nlohmann_json::nlohmann_json)
+# OpenMesh, where installed, as one more FaceGraph the pipeline runs on.
+find_package(OpenMesh CONFIG QUIET)
+if(TARGET OpenMeshCore)
+  target_link_libraries(daqm_tests PRIVATE OpenMeshCore)
+  set_source_files_properties(test_face_graphs.cpp PROPERTIES COMPILE_DEFINITIONS DAQM_HAVE_OPENMESH)
+endif()
 # The shared pose sets live beside the checkout; tests skip cleanly without them.
 target_compile_definitions(daqm_tests PRIVATE DAQM_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
                                              DAQM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -61,6 +68,26 @@ if(TARGET daqm)
   add_test(NAME cli.remesh_blend_report COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/arm_blend.json)
   set_tests_properties(cli.remesh_blend_report PROPERTIES FIXTURES_REQUIRED arm_blend
                        PASS_REGULAR_EXPRESSION "\"blend\": 0.25,.*\"combine\": \"blend\"")
+  # glTF out (morph targets, animation) and back in as a pose set.
+  set(glb ${CMAKE_CURRENT_BINARY_DIR}/arm_quads.glb)
+  add_test(NAME cli.remesh_gltf COMMAND daqm remesh ${arm} --faces 300 --quiet --gltf ${glb})
+  set_tests_properties(cli.remesh_gltf PROPERTIES FIXTURES_REQUIRED arm FIXTURES_SETUP arm_glb
+                       PASS_REGULAR_EXPRESSION "glTF with morph targets +.*arm_quads.glb")
+  add_test(NAME cli.gltf_as_poses COMMAND daqm metric ${glb} --repair --quiet)
+  set_tests_properties(cli.gltf_as_poses PROPERTIES FIXTURES_REQUIRED arm_glb
+                       PASS_REGULAR_EXPRESSION "repair of the input +nothing to repair.*poses / vertices / faces +4 / [0-9]+ / [0-9]+")
+  add_test(NAME cli.gltf_needs_glb COMMAND daqm remesh ${arm} --gltf ${CMAKE_CURRENT_BINARY_DIR}/arm.gltf)
+  set_tests_properties(cli.gltf_needs_glb PROPERTIES FIXTURES_REQUIRED arm
+                       PASS_REGULAR_EXPRESSION "arm.gltf: the file name must end in .glb" FAIL_REGULAR_EXPRESSION "input poses")
+  # Where Debian's Blender is installed, its importer reads one shape key per pose.
+  find_program(BLENDER blender)
+  if(BLENDER)
+    add_test(NAME cli.gltf_blender_shape_keys COMMAND ${BLENDER} --background --factory-startup --python-expr
+             "import bpy,sys; bpy.ops.import_scene.gltf(filepath='${glb}'); o=[x for x in bpy.data.objects if x.type=='MESH'][0]; k=o.data.shape_keys; print('shape keys', len(k.key_blocks) if k else 0); sys.stdout.flush()")
+    set_tests_properties(cli.gltf_blender_shape_keys PROPERTIES FIXTURES_REQUIRED arm_glb PASS_REGULAR_EXPRESSION "shape keys 4")
+  else()
+    message(STATUS "blender not found: the glTF import check in Blender is not run")
+  endif()
   add_test(NAME cli.fields_min COMMAND daqm fields ${arm} --faces 300 --combine min --quiet)
   set_tests_properties(cli.fields_min PROPERTIES FIXTURES_REQUIRED arm PASS_REGULAR_EXPRESSION "index sum 8/4")
   add_test(NAME cli.fields COMMAND daqm fields ${arm} --faces 800 --guidance none --out ${CMAKE_CURRENT_BINARY_DIR}/arm_xfields.ply

@@ -1,35 +1,50 @@
-// The pipeline on a FaceGraph other than Surface_mesh: CGAL::Polyhedron_3 as
-// input and as output, its poses as dynamic property maps, through the same
-// calls a Surface_mesh user makes.
+// The pipeline on FaceGraphs other than Surface_mesh: CGAL::Polyhedron_3 and,
+// where it is installed, OpenMesh (through CGAL's BGL adapter), as input and
+// as output, their poses as dynamic property maps, through the same calls a
+// Surface_mesh user makes.
 #include "test_meshes.h"
 
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
 #include <CGAL/boost/graph/properties_Polyhedron_3.h>
+#ifdef DAQM_HAVE_OPENMESH
+#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
+#include <CGAL/boost/graph/graph_traits_PolyMesh_ArrayKernelT.h>
+#include <CGAL/boost/graph/properties_PolyMesh_ArrayKernelT.h>
+#endif
 
 namespace {
 
 using Polyhedron = CGAL::Polyhedron_3<CGAL::Epick>;
-using Polyhedron_vertex = boost::graph_traits<Polyhedron>::vertex_descriptor;
-using Pose_map = boost::property_map<Polyhedron, CGAL::dynamic_vertex_property_t<Point>>::const_type;
+#ifdef DAQM_HAVE_OPENMESH
+struct Double_traits : OpenMesh::DefaultTraits {
+  using Point = OpenMesh::Vec3d;
+};
+using Open_mesh = OpenMesh::PolyMesh_ArrayKernelT<Double_traits>;
+#endif
 
-/// A model of PoseRange on a Polyhedron_3: one dynamic vertex point map per pose.
-struct Polyhedron_poses {
-  std::vector<Pose_map> maps;
+/// A model of PoseRange on any graph: one dynamic vertex point map per pose.
+template <typename Graph>
+struct Graph_poses {
+  // What `get` returns (for OpenMesh not the property_map trait's const_type).
+  std::vector<decltype(get(CGAL::dynamic_vertex_property_t<Point>(), std::declval<Graph&>()))> maps;
   std::size_t number_of_poses() const { return maps.size(); }
   template <typename F>
   void visit_pose(std::size_t i, F&& f) const { f(maps[i]); }
 };
 
-TEST(FaceGraphs, Polyhedron3GivesTheSurfaceMeshPipelinesQuadMeshInEveryPose) {
+/// `point_tolerance`: how far a point put into the graph's point map may be read back.
+template <typename Graph>
+void expect_the_surface_mesh_pipelines_quad_mesh_in_every_pose(const char* name, double point_tolerance) {
+  using Graph_vertex = typename boost::graph_traits<Graph>::vertex_descriptor;
   const Poses poses = DAQM::make_arm_poses(3);
   const Mesh& mesh = poses.reference_mesh();
-  Polyhedron poly;
-  std::vector<std::pair<Vertex, Polyhedron_vertex>> copied;
+  Graph poly;
+  std::vector<std::pair<Vertex, Graph_vertex>> copied;
   CGAL::copy_face_graph(mesh, poly, CGAL::parameters::vertex_to_vertex_output_iterator(std::back_inserter(copied)));
   ASSERT_EQ(copied.size(), mesh.number_of_vertices());
-  Polyhedron_poses poly_poses;
+  Graph_poses<Graph> poly_poses;
   for (std::size_t i = 0; i < poses.number_of_poses(); ++i) {
     auto map = get(CGAL::dynamic_vertex_property_t<Point>(), poly);
     const auto pose = poses.pose_point_map(i);
@@ -43,7 +58,7 @@ TEST(FaceGraphs, Polyhedron3GivesTheSurfaceMeshPipelinesQuadMeshInEveryPose) {
                            .number_of_threads(2);
   Mesh quad;
   const auto expected = DAQM::quadrangulate_poses(mesh, poses, quad, options);
-  Polyhedron poly_quad;
+  Graph poly_quad;
   const auto got = DAQM::quadrangulate_poses(poly, poly_poses, poly_quad, options.vertex_point_map(poly_poses.maps[0]));
 
   // A mesh as good as the Surface_mesh run's. Not the same one: the faces'
@@ -59,16 +74,16 @@ TEST(FaceGraphs, Polyhedron3GivesTheSurfaceMeshPipelinesQuadMeshInEveryPose) {
 
   // Every pose: each quad vertex where its location on the pose's point map puts it.
   for (std::size_t i = 0; i < poses.number_of_poses(); ++i) {
-    Polyhedron poly_moved = poly_quad;
+    Graph poly_moved = poly_quad;
     DAQM::deform_to_pose(got.embedding, poly, poly_poses.maps[i], poly_moved, get(CGAL::vertex_point, poly_moved));
     const auto qim = CGAL::get_initialized_vertex_index_map(poly_moved);
     double worst = 0.;
     for (auto v : vertices(poly_moved)) {
       const Point on = CGAL::Polygon_mesh_processing::construct_point(
           got.embedding.locations[get(qim, v)], poly, CGAL::parameters::vertex_point_map(poly_poses.maps[i]));
-      worst = std::max(worst, std::sqrt(CGAL::squared_distance(v->point(), on)));
+      worst = std::max(worst, std::sqrt(CGAL::squared_distance(Point(get(CGAL::vertex_point, poly_moved, v)), on)));
     }
-    EXPECT_LT(worst, 1e-9) << "pose " << i;
+    EXPECT_LT(worst, point_tolerance) << "pose " << i;
   }
   const DAQM::Quad_mesh_evaluation e = DAQM::evaluate_quad_mesh(poly, poly_poses, poly_quad, got.embedding);
   const DAQM::Quad_mesh_evaluation f = DAQM::evaluate_quad_mesh(mesh, poses, quad, expected.embedding);
@@ -76,10 +91,25 @@ TEST(FaceGraphs, Polyhedron3GivesTheSurfaceMeshPipelinesQuadMeshInEveryPose) {
   EXPECT_LT(e.embedding_distance, 1e-9);
   EXPECT_LT(e.worst.hausdorff_relative, 1.5 * f.worst.hausdorff_relative + 1e-3);
   EXPECT_GT(e.worst.shape.scaled_jacobian_p5, f.worst.shape.scaled_jacobian_p5 - 0.1);
-  std::cout << "Polyhedron_3 / Surface_mesh: " << counts.faces << " / " << expected_counts.faces << " faces, "
+  std::cout << name << " / Surface_mesh: " << counts.faces << " / " << expected_counts.faces << " faces, "
             << counts.irregular_vertices << " / " << expected_counts.irregular_vertices << " irregular, worst Hausdorff "
             << e.worst.hausdorff_relative << " / " << f.worst.hausdorff_relative << ", scaled Jacobian p5 "
             << e.worst.shape.scaled_jacobian_p5 << " / " << f.worst.shape.scaled_jacobian_p5 << '\n';
 }
 
 } // namespace
+
+TEST(FaceGraphs, Polyhedron3GivesTheSurfaceMeshPipelinesQuadMeshInEveryPose) {
+  expect_the_surface_mesh_pipelines_quad_mesh_in_every_pose<Polyhedron>("Polyhedron_3", 1e-9);
+}
+
+TEST(FaceGraphs, OpenMeshGivesTheSurfaceMeshPipelinesQuadMeshInEveryPose) {
+#ifdef DAQM_HAVE_OPENMESH
+  // CGAL 5.5's OpenMesh point map casts what it puts to float
+  // (boost/graph/properties_OpenMesh.h), whatever the mesh's point type: the
+  // deformed quad vertices are single precision there (arm about 5 long).
+  expect_the_surface_mesh_pipelines_quad_mesh_in_every_pose<Open_mesh>("OpenMesh", 5. * 6e-8);
+#else
+  GTEST_SKIP() << "OpenMesh (libopenmesh-dev) was not found when the tests were configured";
+#endif
+}

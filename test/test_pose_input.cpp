@@ -5,7 +5,9 @@
 
 #include <CGAL/IO/OFF.h>
 #include <CGAL/IO/PLY.h>
+#include <CGAL/Deformation_aware_quad_meshing/gltf_io.h>
 
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <random>
@@ -487,4 +489,169 @@ TEST(Fuzz, EveryInputAFuzzerKeptOrCrashedOnIsAcceptedOrRefusedCleanly) {
   }
   EXPECT_GE(inputs, 10u);
   EXPECT_GE(crashes, 3u);
+}
+
+namespace {
+
+// The GLB's JSON and binary chunks, parsed as a viewer would take them.
+struct Glb {
+  nlohmann::json doc;
+  std::string bin;
+  std::uint32_t header_length = 0, file_length = 0, json_length = 0, bin_length = 0;
+};
+
+std::uint32_t le32(const std::string& s, std::size_t at) {
+  std::uint32_t x = 0;
+  for (int b = 3; b >= 0; --b) x = (x << 8) | std::uint32_t((unsigned char)s[at + std::size_t(b)]);
+  return x;
+}
+
+Glb read_glb(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  Glb g;
+  g.file_length = std::uint32_t(bytes.size());
+  g.header_length = le32(bytes, 8);
+  g.json_length = le32(bytes, 12);
+  g.doc = nlohmann::json::parse(bytes.substr(20, g.json_length));
+  g.bin_length = le32(bytes, 20 + g.json_length);
+  g.bin = bytes.substr(28 + g.json_length, g.bin_length);
+  return g;
+}
+
+} // namespace
+
+TEST(Gltf, RoundTripKeepsCountsAndPositions) {
+  Temp_dir dir("gltf");
+  const Poses arm = DAQM::make_arm_poses(4);
+  const std::string file = (dir.path / "arm.glb").string();
+  DAQM::Gltf_options options;
+  options.target_names = {"bent a little", "bent more", "bent"};
+  DAQM::write_gltf(file, arm.reference_mesh(), arm, options);
+  const Poses back = DAQM::read_gltf_pose_set(file);
+  ASSERT_EQ(back.number_of_poses(), arm.number_of_poses());
+  ASSERT_EQ(back.reference_mesh().number_of_vertices(), arm.reference_mesh().number_of_vertices());
+  ASSERT_EQ(back.reference_mesh().number_of_faces(), arm.reference_mesh().number_of_faces());
+  EXPECT_EQ(canonical(face_list(back.reference_mesh())), canonical(face_list(arm.reference_mesh())));  // triangles as they were
+  EXPECT_EQ(back.pose_name(2), file + "#bent more");
+  double worst = 0.;
+  for (std::size_t i = 0; i < arm.number_of_poses(); ++i)
+    for (std::size_t v = 0; v < arm.positions(i).size(); ++v)
+      worst = std::max(worst, (eig(back.positions(i)[v]) - eig(arm.positions(i)[v])).norm());
+  EXPECT_LT(worst, 1e-6 * 5.) << "single precision on an arm about 5 long";
+
+  // A quad mesh: every quad is two triangles, split along its shorter diagonal.
+  Mesh quads;
+  const Vertex a = quads.add_vertex(Point(0, 0, 0)), b = quads.add_vertex(Point(2, 0, 0)), c = quads.add_vertex(Point(2, 1, 0)),
+               d = quads.add_vertex(Point(0.2, 0.9, 0));
+  quads.add_face(a, b, c, d);
+  const Poses one(quads);
+  DAQM::write_gltf((dir.path / "quad.glb").string(), quads, one);
+  const Poses split = DAQM::read_gltf_pose_set((dir.path / "quad.glb").string());
+  EXPECT_EQ(split.number_of_poses(), 1u);
+  ASSERT_EQ(split.reference_mesh().number_of_faces(), 2u);
+  for (const auto& t : face_list(split.reference_mesh()))
+    EXPECT_TRUE(std::count(t.begin(), t.end(), std::size_t(b)) == 1 && std::count(t.begin(), t.end(), std::size_t(d)) == 1)
+        << "the diagonal b-d (length 2.06) is shorter than a-c (2.24)";
+}
+
+TEST(Gltf, FileFollowsTheRulesViewersRelyOn) {
+  // What glTF validators check and viewers rely on: chunk sizes and 4-byte
+  // alignment, every buffer view inside the buffer, every accessor inside its
+  // view and aligned to its component, POSITION min/max equal to the data's,
+  // indices inside the vertex count, the animation's times increasing and
+  // its output one weight per target and key.
+  Temp_dir dir("gltf_rules");
+  const Poses arm = DAQM::make_arm_poses(3);
+  const std::string file = (dir.path / "arm.glb").string();
+  DAQM::write_gltf(file, arm.reference_mesh(), arm);
+  const Glb g = read_glb(file);
+  EXPECT_EQ(g.header_length, g.file_length);
+  EXPECT_EQ(g.json_length % 4, 0u);
+  EXPECT_EQ(g.bin_length % 4, 0u);
+  const nlohmann::json& doc = g.doc;
+  EXPECT_EQ(doc["asset"]["version"], "2.0");
+  ASSERT_EQ(doc["buffers"].size(), 1u);
+  EXPECT_EQ(doc["buffers"][0]["byteLength"].get<std::size_t>(), g.bin.size());
+  for (const auto& v : doc["bufferViews"]) {
+    EXPECT_EQ(v["byteOffset"].get<std::size_t>() % 4, 0u);
+    EXPECT_LE(v["byteOffset"].get<std::size_t>() + v["byteLength"].get<std::size_t>(), g.bin.size());
+  }
+  auto floats = [&](const nlohmann::json& acc) {
+    const auto& v = doc["bufferViews"][acc["bufferView"].get<std::size_t>()];
+    const std::size_t k = acc["type"] == "VEC3" ? 3 : 1, count = acc["count"].get<std::size_t>() * k;
+    EXPECT_LE(acc.value("byteOffset", std::size_t(0)) + 4 * count, v["byteLength"].get<std::size_t>());
+    std::vector<float> out(count);
+    std::memcpy(out.data(), g.bin.data() + v["byteOffset"].get<std::size_t>() + acc.value("byteOffset", std::size_t(0)), 4 * count);
+    return out;
+  };
+  const auto& prim = doc["meshes"][0]["primitives"][0];
+  EXPECT_EQ(prim["mode"], 4);
+  std::vector<const nlohmann::json*> positions = {&doc["accessors"][prim["attributes"]["POSITION"].get<std::size_t>()]};
+  ASSERT_EQ(prim["targets"].size(), 2u);
+  for (const auto& t : prim["targets"]) positions.push_back(&doc["accessors"][t["POSITION"].get<std::size_t>()]);
+  for (const nlohmann::json* acc : positions) {
+    EXPECT_EQ((*acc)["componentType"], 5126);
+    EXPECT_EQ((*acc)["count"].get<std::size_t>(), arm.reference_mesh().number_of_vertices());
+    const std::vector<float> x = floats(*acc);
+    for (int c = 0; c < 3; ++c) {
+      float lo = x[std::size_t(c)], hi = lo;
+      for (std::size_t k = std::size_t(c); k < x.size(); k += 3) { lo = std::min(lo, x[k]); hi = std::max(hi, x[k]); }
+      EXPECT_EQ((*acc)["min"][c].get<float>(), lo);
+      EXPECT_EQ((*acc)["max"][c].get<float>(), hi);
+    }
+  }
+  const auto& indices = doc["accessors"][prim["indices"].get<std::size_t>()];
+  EXPECT_EQ(indices["componentType"], 5125);
+  EXPECT_EQ(doc["bufferViews"][indices["bufferView"].get<std::size_t>()]["target"], 34963);
+  EXPECT_EQ(indices["count"].get<std::size_t>(), 3 * arm.reference_mesh().number_of_faces());
+  {
+    const auto& v = doc["bufferViews"][indices["bufferView"].get<std::size_t>()];
+    std::vector<std::uint32_t> idx(indices["count"].get<std::size_t>());
+    std::memcpy(idx.data(), g.bin.data() + v["byteOffset"].get<std::size_t>(), 4 * idx.size());
+    EXPECT_LT(*std::max_element(idx.begin(), idx.end()), arm.reference_mesh().number_of_vertices());
+  }
+  EXPECT_EQ(doc["meshes"][0]["weights"].size(), 2u);
+  const auto& sampler = doc["animations"][0]["samplers"][0];
+  const std::vector<float> times = floats(doc["accessors"][sampler["input"].get<std::size_t>()]);
+  ASSERT_EQ(times.size(), 3u);
+  EXPECT_TRUE(std::is_sorted(times.begin(), times.end()) && times[0] < times[1]);
+  EXPECT_EQ(doc["accessors"][sampler["input"].get<std::size_t>()]["max"][0].get<float>(), times.back());
+  const std::vector<float> weights = floats(doc["accessors"][sampler["output"].get<std::size_t>()]);
+  EXPECT_EQ(weights, (std::vector<float>{0, 0, 1, 0, 0, 1}));
+  EXPECT_EQ(doc["animations"][0]["channels"][0]["target"]["path"], "weights");
+}
+
+TEST(Gltf, MalformedFilesAreRefusedWithWhatIsWrong) {
+  Temp_dir dir("gltf_bad");
+  auto error = [&](const std::string& name, const std::string& content) {
+    const std::string f = dir.file(name, content);
+    try {
+      DAQM::read_gltf_pose_set(f);
+    } catch (const DAQM::Input_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("a.gltf", "{ not json").find("not valid JSON"), std::string::npos);
+  EXPECT_NE(error("b.gltf", R"({"asset":{"version":"1.0"}})").find("not a glTF 2.0 document"), std::string::npos);
+  EXPECT_NE(error("c.gltf", R"({"asset":{"version":"2.0"}})").find("meshes 0 does not exist"), std::string::npos);
+  // One triangle in a data URI: 36 bytes of positions, then a view that claims more than the buffer.
+  const std::string tri = "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA";  // (0,0,0) (1,0,0) (0,1,0)
+  const std::string head = R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,)" + tri + R"("}],)";
+  const std::string ok = head + R"("bufferViews":[{"buffer":0,"byteLength":36}],"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"}],"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}]})";
+  const std::string good = dir.file("ok.gltf", ok);
+  EXPECT_EQ(DAQM::read_gltf_pose_set(good).reference_mesh().number_of_faces(), 1u);
+  std::string past = ok;
+  past.replace(past.find("\"count\":3"), 9, "\"count\":4");
+  EXPECT_NE(error("d.gltf", past).find("accessor 0: 4 elements run past the end of its buffer view"), std::string::npos) << error("d.gltf", past);
+  std::string quads = ok;
+  quads.replace(quads.find("\"attributes\""), 0, "\"mode\":6,");
+  EXPECT_NE(error("e.gltf", quads).find("not triangles (mode 6)"), std::string::npos);
+  std::string sparse = ok;
+  sparse.replace(sparse.find("\"type\":\"VEC3\""), 0, "\"sparse\":{},");
+  EXPECT_NE(error("f.gltf", sparse).find("sparse"), std::string::npos);
+  std::string target = ok;
+  target.replace(target.find("}]}]}"), 0, ",\"targets\":[{\"NORMAL\":0}]");
+  EXPECT_NE(error("g.gltf", target).find("morph target 0 has no POSITION"), std::string::npos) << error("g.gltf", target);
 }

@@ -5,6 +5,7 @@
 #include "pipeline.h"
 
 #include <CGAL/Deformation_aware_quad_meshing/field_io.h>
+#include <CGAL/Deformation_aware_quad_meshing/gltf_io.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <nlohmann/json.hpp>
@@ -20,7 +21,8 @@ namespace daqm_tool {
 namespace {
 
 struct Remesh_options : Pipeline_options {
-  std::string out, poses_out, report;
+  std::string out, poses_out, gltf, report;
+  double gltf_fps = 24.;
   bool quad_dominant = false, evaluate = false;
 };
 
@@ -52,6 +54,13 @@ void run_remesh(Remesh_options& o) {
       DAQM::deform_to_pose(result.embedding, ref, poses.pose_point_map(i), moved, moved.points());
       write_mesh((std::filesystem::path(o.poses_out) / DAQM::pose_file_name(i, poses.number_of_poses(), ".obj")).string(), moved);
     }
+  }
+  if (!o.gltf.empty()) {
+    DAQM::Gltf_options g;
+    g.frames_per_second = o.gltf_fps;
+    for (std::size_t i = 1; i < poses.number_of_poses(); ++i)
+      g.target_names.push_back(std::filesystem::path(poses.pose_name(i)).filename().string());
+    DAQM::write_gltf(o.gltf, quad, DAQM::Transferred_poses(result.embedding, ref, poses, quad), g);
   }
   const double total_s = std::chrono::duration<double>(Clock::now() - t0).count();
   const nlohmann::json counts = counts_json(DAQM::count_mesh_elements(quad));
@@ -119,6 +128,7 @@ void run_remesh(Remesh_options& o) {
   if (o.evaluate) print_evaluation(std::cout, evaluation);
   if (!o.out.empty()) std::cout << std::setw(32) << "quad mesh written to" << o.out << '\n';
   if (!o.poses_out.empty()) std::cout << std::setw(32) << "every pose written to" << o.poses_out << '\n';
+  if (!o.gltf.empty()) std::cout << std::setw(32) << "glTF with morph targets" << o.gltf << '\n';
 }
 
 } // namespace
@@ -130,6 +140,9 @@ void add_remesh_command(CLI::App& app) {
   cmd->add_flag("--quad-dominant", o->quad_dominant, "Keep the triangles left by the extraction (no local mending into quads)");
   cmd->add_option("--out", o->out, "Quad mesh on pose 0 (OBJ, PLY, OFF)")->check(writable_file({".obj", ".ply", ".off"}));
   cmd->add_option("--poses-out", o->poses_out, "Folder for the quad mesh in every pose (0000.obj, ...)")->check(writable_folder());
+  cmd->add_option("--gltf", o->gltf, "Binary glTF: the quad mesh (quads split in two) with one morph target per pose "
+                                     "and an animation playing them")->check(writable_file({".glb"}));
+  cmd->add_option("--gltf-fps", o->gltf_fps, "Poses per second of the glTF animation")->capture_default_str()->check(CLI::Range(1e-3, 1e6));
   cmd->add_option("--report", o->report, "JSON report")->check(writable_file());
   cmd->add_flag("--evaluate", o->evaluate, "Evaluate the quad mesh in every pose (as daqm evaluate) and add it to the report");
   cmd->callback([o] { run_remesh(*o); });

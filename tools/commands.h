@@ -2,6 +2,7 @@
 #ifndef DAQM_TOOLS_COMMANDS_H
 #define DAQM_TOOLS_COMMANDS_H
 
+#include <CGAL/Deformation_aware_quad_meshing/gltf_io.h>
 #include <CGAL/Deformation_aware_quad_meshing/pose_set.h>
 #include <CGAL/Deformation_aware_quad_meshing/runtime_selection.h>
 
@@ -28,12 +29,19 @@ struct Pose_input {
   /// What the repair changed, once the poses are read with it.
   CGAL::Deformation_aware_quad_meshing::Pose_repair_report repair_report;
 
+  /// A glTF file is a whole pose set (its mesh and morph targets).
+  bool is_gltf() const {
+    const std::string e = poses.size() == 1 ? CGAL::Deformation_aware_quad_meshing::internal::lowercase_extension(poses[0]) : "";
+    return e == ".glb" || e == ".gltf";
+  }
   CGAL::Deformation_aware_quad_meshing::Pose_set<> read_poses(int threads) {
-    auto set = CGAL::Deformation_aware_quad_meshing::read_pose_set(poses, threads, repair ? &repair_report : nullptr);
+    auto set = is_gltf() ? CGAL::Deformation_aware_quad_meshing::read_gltf_pose_set(poses[0], repair ? &repair_report : nullptr)
+                         : CGAL::Deformation_aware_quad_meshing::read_pose_set(poses, threads, repair ? &repair_report : nullptr);
     print_repair();
     return set;
   }
   CGAL::Deformation_aware_quad_meshing::Pose_file_sequence<> pose_sequence() {
+    if (is_gltf()) throw CGAL::Deformation_aware_quad_meshing::Input_error(poses[0] + ": a glTF file is read whole, without --stream");
     CGAL::Deformation_aware_quad_meshing::Pose_file_sequence<> sequence(poses, repair ? &repair_report : nullptr);
     print_repair();
     return sequence;
@@ -46,7 +54,8 @@ private:
 };
 
 inline void add_pose_input_options(CLI::App* cmd, Pose_input& o) {
-  cmd->add_option("poses", o.poses, "Pose files (pose 0 first), a folder of them, or a .txt list")->required();
+  cmd->add_option("poses", o.poses, "Pose files (pose 0 first), a folder of them, a .txt list, or one glTF file (.glb, .gltf) "
+                                    "whose morph targets are the poses after pose 0")->required();
   cmd->add_flag("--repair", o.repair,
                 "Repair a dirty reference alike in every pose: merge vertices coincident in every pose, drop degenerate, "
                 "repeated and unused elements, orient, split non-manifold vertices");

@@ -7,4 +7,5 @@ apt-get install -y -qq --no-install-recommends \
   cmake make g++ \
   libcgal-dev libeigen3-dev libgmp-dev libmpfr-dev libboost-dev libtbb-dev \
   libcli11-dev nlohmann-json3-dev \
-  libgtest-dev libbenchmark-dev
+  libgtest-dev libbenchmark-dev \
+  libopenmesh-dev

@@ -304,6 +304,24 @@ template <typename Point>
 Polygon_soup<Point> repaired_soup(const Polygon_soup<Point>& ref, const Pose_soup_repair& r) {
   return {r.apply(ref.points), r.faces};
 }
+
+/// The set of a read reference soup and the later poses' positions
+/// (`positions[0]` unused), repaired first with `repair`; `names[i]` names
+/// pose i (a file, or a file and its morph target).
+template <typename Point>
+Pose_set<Point> assemble_pose_set(Polygon_soup<Point> ref, std::vector<std::vector<Point>> positions,
+                                  const std::vector<std::string>& names, Pose_repair_report* repair) {
+  if (repair) {
+    const Pose_soup_repair r =
+        repair_reference(ref, names[0], names.size(), [&](std::size_t i) -> const std::vector<Point>& { return positions[i]; });
+    ref = repaired_soup(ref, r);
+    for (std::size_t i = 1; i < names.size(); ++i) positions[i] = r.apply(positions[i]);
+    *repair = r.report;
+  }
+  Pose_set<Point> set(reference_mesh_from_soup(ref, pose_label(0) + " (" + names[0] + ")"), names[0]);
+  for (std::size_t i = 1; i < names.size(); ++i) set.add_pose(std::move(positions[i]), names[i]);
+  return set;
+}
 } // namespace internal
 
 /// \ingroup PkgDAQMRef
@@ -348,16 +366,7 @@ Pose_set<Point> read_pose_set(const std::vector<std::string>& pose_arguments, in
   });
   for (const std::exception_ptr& e : errors)
     if (e) std::rethrow_exception(e);
-  if (repair) {
-    const internal::Pose_soup_repair r =
-        internal::repair_reference(ref, files[0], files.size(), [&](std::size_t i) -> const std::vector<Point>& { return positions[i]; });
-    ref = internal::repaired_soup(ref, r);
-    for (std::size_t i = 1; i < files.size(); ++i) positions[i] = r.apply(positions[i]);
-    *repair = r.report;
-  }
-  Pose_set<Point> set(internal::reference_mesh_from_soup(ref, internal::pose_label(0) + " (" + files[0] + ")"), files[0]);
-  for (std::size_t i = 1; i < files.size(); ++i) set.add_pose(std::move(positions[i]), files[i]);
-  return set;
+  return internal::assemble_pose_set(std::move(ref), std::move(positions), files, repair);
 }
 
 

@@ -126,6 +126,40 @@ void deform_to_pose(const Quad_embedding<TriangleMesh>& embedding, const Triangl
   }
 }
 
+/// \ingroup PkgDAQMRef
+/// A `PoseRange` on a quad mesh: pose i is the quad mesh deformed into pose i
+/// of `poses` through its embedding (`deform_to_pose()`), made at each visit.
+/// What `write_gltf()` takes to write the quad mesh in every pose.
+/// \tparam PoseRange a model of `PoseRange` on `reference_mesh`
+template <typename TriangleMesh, typename PoseRange, typename PolygonMesh>
+class Transferred_poses {
+public:
+  using Point = typename boost::property_traits<typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::const_type>::value_type;
+
+  Transferred_poses(const Quad_embedding<TriangleMesh>& embedding, const TriangleMesh& reference_mesh, const PoseRange& poses,
+                    const PolygonMesh& quad_mesh)
+      : m_embedding(embedding), m_reference(reference_mesh), m_poses(poses), m_quad(quad_mesh),
+        m_vim(CGAL::get_initialized_vertex_index_map(quad_mesh)) {}
+
+  std::size_t number_of_poses() const { return m_poses.number_of_poses(); }
+
+  template <typename F>
+  void visit_pose(std::size_t i, F&& f) const {
+    m_points.assign(num_vertices(m_quad), Point());
+    const auto map = boost::make_iterator_property_map(m_points.begin(), m_vim);
+    m_poses.visit_pose(i, [&](const auto& pose) { deform_to_pose(m_embedding, m_reference, pose, m_quad, map); });
+    f(map);
+  }
+
+private:
+  const Quad_embedding<TriangleMesh>& m_embedding;
+  const TriangleMesh& m_reference;
+  const PoseRange& m_poses;
+  const PolygonMesh& m_quad;
+  typename CGAL::GetInitializedVertexIndexMap<PolygonMesh>::const_type m_vim;
+  mutable std::vector<Point> m_points;
+};
+
 } // namespace Deformation_aware_quad_meshing
 } // namespace CGAL
 

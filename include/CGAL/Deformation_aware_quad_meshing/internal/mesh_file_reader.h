@@ -97,6 +97,19 @@ public:
     if (!std::isfinite(x)) fail(what + " is not finite");
     return x;
   }
+  /// `real()` without the message: false where `real()` would fail.
+  static bool try_real(std::string_view t, double& x) {
+    if (!t.empty() && t[0] == '+') t.remove_prefix(1);
+    if (t.empty()) return false;
+    const std::from_chars_result r = std::from_chars(t.data(), t.data() + t.size(), x);
+    return r.ec == std::errc() && r.ptr == t.data() + t.size() && std::isfinite(x);
+  }
+  /// `count()` without the message: false where `count()` would fail.
+  static bool try_count(std::string_view t, std::uint64_t limit, std::uint64_t& n) {
+    if (t.empty()) return false;
+    const std::from_chars_result r = std::from_chars(t.data(), t.data() + t.size(), n);
+    return r.ec == std::errc() && r.ptr == t.data() + t.size() && n <= limit;
+  }
   /// The token as an integer in [0, limit], or fail naming `what`.
   std::uint64_t count(std::string_view t, std::uint64_t limit, const std::string& what) const {
     if (t.empty()) fail("missing " + what);
@@ -145,18 +158,27 @@ inline Mesh_file read_off(const std::string& text, const std::string& where) {
     if (!s.next_line(line, '#')) s.fail("the file ends after " + std::to_string(&p - m.points.data()) + " of " +
                                         std::to_string(vertices) + " vertices");
     rest = line;
-    for (double& x : p) x = s.real(Text_scanner::token(rest), "a coordinate of vertex " + std::to_string(&p - m.points.data()));
+    for (double& x : p) {
+      const std::string_view t = Text_scanner::token(rest);
+      if (!Text_scanner::try_real(t, x)) x = s.real(t, "a coordinate of vertex " + std::to_string(&p - m.points.data()));
+    }
   }
   m.faces.resize(faces);
   for (std::size_t f = 0; f < faces; ++f) {
     if (!s.next_line(line, '#'))
       s.fail("the file ends after " + std::to_string(f) + " of " + std::to_string(faces) + " faces");
     rest = line;
-    const std::uint64_t n = s.count(Text_scanner::token(rest), line.size() / 2, "the vertex count of face " + std::to_string(f));
+    std::uint64_t n = 0;
+    std::string_view t = Text_scanner::token(rest);
+    if (!Text_scanner::try_count(t, line.size() / 2, n)) n = s.count(t, line.size() / 2, "the vertex count of face " + std::to_string(f));
     m.faces[f].resize(n);
-    for (std::size_t& v : m.faces[f])
-      v = std::size_t(s.count(Text_scanner::token(rest), vertices ? vertices - 1 : 0,
-                              "a vertex index of face " + std::to_string(f)));
+    for (std::size_t& v : m.faces[f]) {
+      std::uint64_t i = 0;
+      t = Text_scanner::token(rest);
+      if (!Text_scanner::try_count(t, vertices ? vertices - 1 : 0, i))
+        i = s.count(t, vertices ? vertices - 1 : 0, "a vertex index of face " + std::to_string(f));
+      v = std::size_t(i);
+    }
   }
   return m;
 }
@@ -254,20 +276,35 @@ private:
     m_data = m_header.position();
   }
 
+  // What is being read, spelt out only for an error message (building the
+  // words for every value took most of the time of a binary pose file).
+  struct Item {
+    const Element* element = nullptr;
+    const Property* property = nullptr;
+    std::uint64_t index = 0;
+    const char* part = "";  // "", "the length of ", "a vertex index of "
+    std::string str() const {
+      if (std::string(part) == "a vertex index of ") return "a vertex index of face " + std::to_string(index);
+      return std::string(part) + "property " + property->name + " of " + element->name + " " + std::to_string(index);
+    }
+  };
+
   // The value at the cursor (binary) or the next token (ASCII), as a double.
-  double value(Type t, Text_scanner& ascii, std::string_view& line, const std::string& what) {
+  double value(Type t, Text_scanner& ascii, std::string_view& line, const Item& item) {
     if (m_format == Format::ascii) {
       std::string_view token = Text_scanner::token(line);
       while (token.empty()) {
-        if (!ascii.next_line(line, 0)) ascii.fail("the file ends before " + what);
+        if (!ascii.next_line(line, 0)) ascii.fail("the file ends before " + item.str());
         token = Text_scanner::token(line);
       }
-      return ascii.real(token, what);
+      double x;
+      if (ascii.try_real(token, x)) return x;
+      return ascii.real(token, item.str());
     }
     const std::size_t n = size_of(t);
     const char* end = m_text.data() + m_text.size();
     if (std::size_t(end - m_data) < n)
-      throw Input_error(m_where + ": the file ends before " + what + " (binary data cut short)");
+      throw Input_error(m_where + ": the file ends before " + item.str() + " (binary data cut short)");
     unsigned char b[8];
     std::memcpy(b, m_data, n);
     m_data += n;
@@ -282,12 +319,12 @@ private:
       case Type::uint32: { std::uint32_t v; std::memcpy(&v, b, 4); return v; }
       case Type::float32: {
         float v; std::memcpy(&v, b, 4);
-        if (!std::isfinite(v)) throw Input_error(m_where + ": " + what + " is not finite");
+        if (!std::isfinite(v)) throw Input_error(m_where + ": " + item.str() + " is not finite");
         return v;
       }
       default: {
         double v; std::memcpy(&v, b, 8);
-        if (!std::isfinite(v)) throw Input_error(m_where + ": " + what + " is not finite");
+        if (!std::isfinite(v)) throw Input_error(m_where + ": " + item.str() + " is not finite");
         return v;
       }
     }
@@ -303,9 +340,9 @@ private:
     if (m_format == Format::ascii) ascii.fail(why);
     throw Input_error(m_where + ": " + why);
   }
-  std::uint64_t whole(double x, std::uint64_t limit, const Text_scanner& ascii, const std::string& what) const {
+  std::uint64_t whole(double x, std::uint64_t limit, const Text_scanner& ascii, const Item& item) const {
     if (!(x >= 0. && x <= double(limit) && x == std::floor(x)))
-      fail_data(ascii, what + " is " + std::to_string(x) + " (an integer from 0 to " + std::to_string(limit) + " is needed)");
+      fail_data(ascii, item.str() + " is " + std::to_string(x) + " (an integer from 0 to " + std::to_string(limit) + " is needed)");
     return std::uint64_t(x);
   }
 
@@ -347,24 +384,30 @@ private:
         }
         if (index_list == e.properties.size()) fail_data(data, "the face element lacks a vertex_indices list");
       }
+      // Where each scalar goes, found once per element rather than per item.
+      std::vector<std::vector<double>*> scalar_of(e.properties.size(), nullptr);
+      if (is_face)
+        for (std::size_t k = 0; k < e.properties.size(); ++k)
+          if (e.properties[k].count_type == Type::none) scalar_of[k] = &m.face_scalars[e.properties[k].name];
       for (std::uint64_t i = 0; i < e.count; ++i) {
         for (std::size_t k = 0; k < e.properties.size(); ++k) {
           const Property& p = e.properties[k];
-          const std::string what = "property " + p.name + " of " + e.name + " " + std::to_string(i);
+          Item item{&e, &p, i, ""};
           if (p.count_type == Type::none) {
-            const double x = value(p.type, data, line, what);
+            const double x = value(p.type, data, line, item);
             if (is_vertex)
               for (int c = 0; c < 3; ++c) if (xyz[c] == int(k)) m.points[i][c] = x;
-            if (is_face) m.face_scalars[p.name][i] = x;
+            if (is_face) (*scalar_of[k])[i] = x;
             continue;
           }
-          const std::uint64_t n = whole(value(p.count_type, data, line, what), bytes_left, data, "the length of " + what);
+          const Item length{&e, &p, i, "the length of "};
+          const std::uint64_t n = whole(value(p.count_type, data, line, item), bytes_left, data, length);
           const bool indices = is_face && k == index_list;
           if (indices) m.faces[i].resize(n);
+          const Item index{&e, &p, i, "a vertex index of "};
           for (std::uint64_t j = 0; j < n; ++j) {
-            const double x = value(p.type, data, line, what);
-            if (indices)
-              m.faces[i][j] = std::size_t(whole(x, vertex_count ? vertex_count - 1 : 0, data, "a vertex index of face " + std::to_string(i)));
+            const double x = value(p.type, data, line, item);
+            if (indices) m.faces[i][j] = std::size_t(whole(x, vertex_count ? vertex_count - 1 : 0, data, index));
           }
         }
       }
