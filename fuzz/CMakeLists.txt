@@ -5,6 +5,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "DAQM_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++-14")
 endif()
 add_executable(daqm_fuzz fuzz_main.cpp)
-target_link_libraries(daqm_fuzz PRIVATE Deformation_aware_quad_meshing)
+find_package(nlohmann_json 3 REQUIRED)  # gltf_io.h
+target_link_libraries(daqm_fuzz PRIVATE Deformation_aware_quad_meshing nlohmann_json::nlohmann_json)
 target_compile_options(daqm_fuzz PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -g)
 target_link_options(daqm_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <CGAL/deformation_aware_quad_meshing.h>
+#include <CGAL/Deformation_aware_quad_meshing/gltf_io.h>
 
 #include <cmath>
 #include <cstdint>
@@ -120,6 +121,27 @@ inline void field_ply(const std::uint8_t* data, std::size_t size) {
   }
 }
 
+// A reference read with repair: whatever it keeps is a valid pose set.
+inline void obj_repair(const std::uint8_t* data, std::size_t size) {
+  const Scratch_file file("repair", ".obj", data, size);
+  try {
+    DAQM::Pose_repair_report report;
+    check_pose_set(DAQM::read_pose_set({file.path()}, 1, &report));
+  } catch (const DAQM::Input_error&) {
+  }
+}
+
+// A glTF file (binary or JSON) as a pose set, with repair.
+inline void gltf(const std::uint8_t* data, std::size_t size) {
+  const bool binary = size >= 4 && std::equal(data, data + 4, "glTF");
+  const Scratch_file file("scene", binary ? ".glb" : ".gltf", data, size);
+  try {
+    DAQM::Pose_repair_report report;
+    check_pose_set(DAQM::read_gltf_pose_set(file.path(), &report));
+  } catch (const DAQM::Input_error&) {
+  }
+}
+
 using Harness = std::function<void(const std::uint8_t*, std::size_t)>;
 
 // Every harness by the name of its fuzzer (fuzz_NAME) and regression folder
@@ -132,6 +154,8 @@ inline const std::map<std::string, Harness>& harnesses() {
       {"obj_frame", obj_frame},
       {"two_poses", two_poses},
       {"field_ply", field_ply},
+      {"obj_repair", obj_repair},
+      {"gltf", gltf},
   };
   return all;
 }

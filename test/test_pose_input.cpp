@@ -636,6 +636,8 @@ TEST(Gltf, MalformedFilesAreRefusedWithWhatIsWrong) {
   EXPECT_NE(error("a.gltf", "{ not json").find("not valid JSON"), std::string::npos);
   EXPECT_NE(error("b.gltf", R"({"asset":{"version":"1.0"}})").find("not a glTF 2.0 document"), std::string::npos);
   EXPECT_NE(error("c.gltf", R"({"asset":{"version":"2.0"}})").find("meshes 0 does not exist"), std::string::npos);
+  EXPECT_NE(error("t.gltf", R"({"asset":{"version":"2.0"},"meshes":[{"primitives":[{"mode":"four"}]}]})").find("wrong JSON type"),
+            std::string::npos);
   // One triangle in a data URI: 36 bytes of positions, then a view that claims more than the buffer.
   const std::string tri = "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA";  // (0,0,0) (1,0,0) (0,1,0)
   const std::string head = R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,)" + tri + R"("}],)";

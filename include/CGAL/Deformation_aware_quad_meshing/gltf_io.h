@@ -296,8 +296,10 @@ public:
     else if (integer && type == gltf_unsigned_short) size = 2;
     else if (integer && type == gltf_unsigned_int) size = 4;
     else fail(what + " has component type " + std::to_string(type) + (integer ? " (indices must be unsigned integers)" : " (positions must be float)"));
-    std::vector<double> out(count * components, 0.);
-    if (!acc.contains("bufferView")) return out;  // all zeros, as the specification says
+    if (!acc.contains("bufferView")) {  // all zeros, as the specification says
+      if (count > (std::size_t(1) << 26)) fail(what + " has " + std::to_string(count) + " elements and no data");
+      return std::vector<double>(count * components, 0.);
+    }
     const nlohmann::json& view = element("bufferViews", number(acc, "bufferView", what));
     const std::size_t buffer = number(view, "buffer", "bufferView"), view_offset = view.value("byteOffset", std::size_t(0)),
                       view_length = number(view, "byteLength", "bufferView"), offset = acc.value("byteOffset", std::size_t(0));
@@ -309,6 +311,7 @@ public:
     if (count > 0 && (offset > view_length || (count - 1) > (view_length - offset) / stride ||
                       (count - 1) * stride + size * components > view_length - offset))
       fail(what + ": " + std::to_string(count) + " elements run past the end of its buffer view");
+    std::vector<double> out(count * components, 0.);
     const unsigned char* base = m_buffers[buffer].data() + view_offset + offset;
     for (std::size_t e = 0; e < count; ++e)
       for (std::size_t c = 0; c < components; ++c) {
@@ -362,6 +365,11 @@ private:
 
 } // namespace internal
 
+namespace internal {
+template <typename Point>
+Pose_set<Point> read_gltf_pose_set(const std::string& file, Pose_repair_report* repair);
+}
+
 /// \ingroup PkgDAQMRef
 /// Reads a glTF 2.0 file (`.glb`, or `.gltf` with its buffers in data URIs or
 /// files beside it) as a pose set: the first primitive of the first mesh is
@@ -374,6 +382,18 @@ private:
 /// naming the file and the accessor, primitive or target otherwise.
 template <typename Point = CGAL::Epick::Point_3>
 Pose_set<Point> read_gltf_pose_set(const std::string& file, Pose_repair_report* repair = nullptr) {
+  // A member of the wrong JSON type (a string where a count belongs, say)
+  // surfaces as nlohmann's exception: say it is the file's fault.
+  try {
+    return internal::read_gltf_pose_set<Point>(file, repair);
+  } catch (const nlohmann::json::exception& e) {
+    throw Input_error("glTF " + file + ": a member has the wrong JSON type (" + e.what() + ")");
+  }
+}
+
+namespace internal {
+template <typename Point>
+Pose_set<Point> read_gltf_pose_set(const std::string& file, Pose_repair_report* repair) {
   const internal::Gltf_document g(file);
   const nlohmann::json& mesh = g.element("meshes", 0);
   if (!mesh.contains("primitives") || !mesh["primitives"].is_array() || mesh["primitives"].empty())
@@ -422,6 +442,7 @@ Pose_set<Point> read_gltf_pose_set(const std::string& file, Pose_repair_report* 
   }
   return internal::assemble_pose_set(std::move(ref), std::move(positions), names, repair);
 }
+} // namespace internal
 
 } // namespace Deformation_aware_quad_meshing
 } // namespace CGAL
