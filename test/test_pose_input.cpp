@@ -182,6 +182,17 @@ TEST(PoseInput, ObjPoseErrorsNameTheLineAndTheFirstBadPose) {
       EXPECT_NE(std::string(x.what()).find("pose 2 (" + bad2 + ")"), std::string::npos) << x.what();
     }
   }
+  // A reference that is no oriented mesh is reported before a bad later pose.
+  const char* twisted = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\nf 1 2 4\n";
+  const std::string bad_ref = dir.file("twisted.obj", twisted), same = dir.file("same.obj", twisted);
+  for (int threads : {1, 2}) {
+    try {
+      DAQM::read_pose_set({bad_ref, same, bad3}, threads);
+      ADD_FAILURE() << "accepted a bad reference";
+    } catch (const DAQM::Input_error& x) {
+      EXPECT_NE(std::string(x.what()).find("pose 0 (" + bad_ref + ")"), std::string::npos) << x.what();
+    }
+  }
 }
 
 TEST(PoseInput, DegenerateReferenceFaceTakesItsNeighboursMetric) {

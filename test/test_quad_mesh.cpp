@@ -198,6 +198,52 @@ TEST(QuadMesh, BentRegionGetsDenserWithTheMaximumOverPoses) {
   EXPECT_GT(maximum, 1.5 * reference) << "reference " << reference << " max " << maximum;
 }
 
+TEST(QuadMesh, InputsFarFinerThanTheOutputGetFewerSweepsAndStillAGoodMesh) {
+  // Levels above 16 vertices per lattice cell get a quarter of the sweeps, the others all.
+  std::vector<DAQM::internal::Hierarchy_level> levels(3);
+  levels[0].position.resize(4000);
+  levels[1].position.resize(1700);
+  levels[2].position.resize(1500);
+  EXPECT_EQ(DAQM::internal::sweeps_per_level(levels, 20, 100.), (std::vector<int>{5, 5, 20}));
+  EXPECT_EQ(DAQM::internal::sweeps_per_level(levels, 20, 0.), (std::vector<int>{20, 20, 20}));
+  EXPECT_EQ(DAQM::internal::sweeps_per_level(levels, 2, 10.), (std::vector<int>{1, 1, 1}));
+  // A sphere of 10 242 vertices meshed into 120 quads (85 vertices per cell):
+  // closed, pure quads, the count, and the eight valence-3 corners of a cube's
+  // net at most twice over.
+  const Mesh tri = make_sphere(1., 5);
+  const Poses poses(tri);
+  Mesh quad;
+  const auto r = DAQM::quadrangulate_poses(poses.reference_mesh(), poses, quad, static_options(120));
+  const Topology t = topology(quad);
+  EXPECT_TRUE(t.valid);
+  EXPECT_EQ(t.quads, t.faces);
+  EXPECT_EQ(t.euler_characteristic, 2);
+  EXPECT_NEAR(double(t.faces), 120., 6.) << "attempts " << r.report.sizing_attempts;
+  EXPECT_LE(t.irregular_vertices, 16u);
+  EXPECT_EQ(r.report.integer_parametrization.position_singularities_after, 0u);
+  EXPECT_LT(r.embedding.max_distance, 1e-9);
+}
+
+TEST(QuadMesh, FaceCountSearchKeepsTheNearestAttemptAndReportsEveryOne) {
+  // On the bundled arm (a tube) the count moves in rows of quads around it;
+  // the report lists every attempt's scale and count, the mesh kept is the
+  // attempt nearest the target, and the search ends within the 2 % band or
+  // after its 16 attempts.
+  const auto poses = DAQM::make_arm_poses(1);
+  for (double target : {200., 300., 400., 600., 800.}) {
+    Mesh quad;
+    const auto r = DAQM::quadrangulate_poses(poses.reference_mesh(), poses, quad, static_options(target));
+    const auto& faces = r.report.attempt_faces;
+    ASSERT_EQ(faces.size(), std::size_t(r.report.sizing_attempts));
+    ASSERT_EQ(r.report.attempt_scales.size(), faces.size());
+    auto error = [&](std::size_t n) { return std::abs(double(n) - target) / target; };
+    const std::size_t nearest = *std::min_element(faces.begin(), faces.end(), [&](std::size_t a, std::size_t b) { return error(a) < error(b); });
+    EXPECT_EQ(quad.number_of_faces(), nearest) << target;
+    EXPECT_TRUE(error(faces.back()) <= 0.02 || faces.size() == 16) << target << ": stopped after " << faces.size();
+    for (std::size_t i = 0; i + 1 < faces.size(); ++i) EXPECT_GT(error(faces[i]), 0.02) << target << " attempt " << i;
+  }
+}
+
 TEST(QuadMesh, SameMeshForOneAndTwoThreads) {
   const Mesh tri = make_sphere(1., 3);
   const Poses poses(tri);

@@ -35,10 +35,9 @@ inline nlohmann::json choices_json(const Metric_choices& o) {
 /// What `--repair` changed (written only when it was asked for).
 inline nlohmann::json repair_json(const Pose_input& o) {
   const auto& r = o.repair_report;
-  return {{"changed", r.changed()}, {"merged_vertices", r.merged_vertices}, {"coincident_kept_apart", r.coincident_kept_apart},
-          {"degenerate_faces", r.degenerate_faces}, {"duplicate_faces", r.duplicate_faces},
-          {"reoriented_faces", r.reoriented_faces}, {"split_vertices", r.split_vertices},
-          {"unreferenced_vertices", r.unreferenced_vertices}};
+  nlohmann::json j = {{"changed", r.changed()}, {"coincident_kept_apart", r.coincident_kept_apart}};
+  for (const auto& c : r.changes()) j[c.key] = r.*c.count;
+  return j;
 }
 
 inline nlohmann::json counts_json(const CGAL::Deformation_aware_quad_meshing::Mesh_element_counts& c) {

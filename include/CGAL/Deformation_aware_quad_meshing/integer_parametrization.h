@@ -391,22 +391,28 @@ std::vector<Eigen::Vector3d> solve_positions_with_offsets(const Domain& d, const
     const Column3 pAp = dot(p, Ap);
     Column3 alpha = Column3::Zero();
     for (int c = 0; c < 3; ++c) if (active[c]) alpha[c] = r_dot_z[c] / pAp[c];
-    for (std::size_t v = 0; v < nv; ++v) {
+    // The vector updates per vertex in parallel; the sums stay sequential in
+    // vertex order (the same numbers from any thread count), the two of the
+    // new residual in one pass.
+    parallel_for_each_index(nv, 0, [&](std::size_t v) {
       x[v].array() += alpha * p[v].array();
       r[v].array() -= alpha * Ap[v].array();
+    });
+    Column3 r_norm2 = Column3::Zero(), next = Column3::Zero();
+    for (std::size_t v = 0; v < nv; ++v) {
+      r_norm2 += r[v].array() * r[v].array();
+      next += r[v].array() * preconditioned(v).array();
     }
-    const Column3 r_norm2 = dot(r, r);
     for (int c = 0; c < 3; ++c) active[c] = active[c] && !(r_norm2[c] < threshold[c]);
     if (!active.any()) break;
-    const Column3 next = dot_preconditioned();
     Column3 beta = Column3::Zero();
     for (int c = 0; c < 3; ++c) if (active[c]) beta[c] = next[c] / r_dot_z[c];
     r_dot_z = next;
-    for (std::size_t v = 0; v < nv; ++v) {
+    parallel_for_each_index(nv, 0, [&](std::size_t v) {
       const Eigen::Vector3d z = preconditioned(v);
       for (int c = 0; c < 3; ++c)
         if (active[c]) p[v][c] = z[c] + beta[c] * p[v][c];
-    }
+    });
   }
   return x;
 }

@@ -29,22 +29,37 @@ struct Pose_repair_report {
   std::size_t split_vertices = 0;         ///< copies made to split non-manifold vertices and edges
   std::size_t unreferenced_vertices = 0;  ///< vertices no face uses, removed
 
-  bool changed() const {
-    return merged_vertices + degenerate_faces + duplicate_faces + reoriented_faces + split_vertices + unreferenced_vertices > 0;
+  /// One kind of change: its count, its name in reports (JSON keys) and in words.
+  struct Change {
+    std::size_t Pose_repair_report::*count;
+    const char* key;
+    const char* one;
+    const char* many;
+  };
+  /// The changes, in the order the repair makes them: what `summary()` and
+  /// the program's JSON list (one table, so that the two cannot disagree).
+  static const std::array<Change, 6>& changes() {
+    static const std::array<Change, 6> table{{
+        {&Pose_repair_report::merged_vertices, "merged_vertices", "duplicate vertex merged", "duplicate vertices merged"},
+        {&Pose_repair_report::degenerate_faces, "degenerate_faces", "degenerate face removed", "degenerate faces removed"},
+        {&Pose_repair_report::duplicate_faces, "duplicate_faces", "repeated face removed", "repeated faces removed"},
+        {&Pose_repair_report::reoriented_faces, "reoriented_faces", "face reoriented", "faces reoriented"},
+        {&Pose_repair_report::split_vertices, "split_vertices", "vertex copy splitting a non-manifold vertex or edge",
+         "vertex copies splitting non-manifold vertices or edges"},
+        {&Pose_repair_report::unreferenced_vertices, "unreferenced_vertices", "unreferenced vertex removed",
+         "unreferenced vertices removed"}}};
+    return table;
   }
-  /// One line for people, e.g. "merged 12 duplicate vertices, removed 1 degenerate face".
+  bool changed() const {
+    return std::any_of(changes().begin(), changes().end(), [&](const Change& c) { return this->*c.count > 0; });
+  }
+  /// One line for people, e.g. "12 duplicate vertices merged, 1 degenerate face removed".
   std::string summary() const {
     std::string s;
-    auto item = [&](std::size_t n, const char* one, const char* many) {
-      if (n == 0) return;
-      s += (s.empty() ? "" : ", ") + std::to_string(n) + " " + (n == 1 ? one : many);
-    };
-    item(merged_vertices, "duplicate vertex merged", "duplicate vertices merged");
-    item(degenerate_faces, "degenerate face removed", "degenerate faces removed");
-    item(duplicate_faces, "repeated face removed", "repeated faces removed");
-    item(reoriented_faces, "face reoriented", "faces reoriented");
-    item(split_vertices, "vertex copy splitting a non-manifold vertex or edge", "vertex copies splitting non-manifold vertices or edges");
-    item(unreferenced_vertices, "unreferenced vertex removed", "unreferenced vertices removed");
+    for (const Change& c : changes()) {
+      const std::size_t n = this->*c.count;
+      if (n > 0) s += (s.empty() ? "" : ", ") + std::to_string(n) + " " + (n == 1 ? c.one : c.many);
+    }
     if (s.empty()) s = "nothing to repair";
     if (coincident_kept_apart > 0)
       s += " (" + std::to_string(coincident_kept_apart) + " vertices coincident in pose 0 kept apart: they separate in a later pose)";

@@ -308,9 +308,11 @@ Polygon_soup<Point> repaired_soup(const Polygon_soup<Point>& ref, const Pose_sou
 /// The set of a read reference soup and the later poses' positions
 /// (`positions[0]` unused), repaired first with `repair`; `names[i]` names
 /// pose i (a file, or a file and its morph target).
+/// `reference`: pose 0's mesh when already built from `ref` (without repair).
 template <typename Point>
 Pose_set<Point> assemble_pose_set(Polygon_soup<Point> ref, std::vector<std::vector<Point>> positions,
-                                  const std::vector<std::string>& names, Pose_repair_report* repair) {
+                                  const std::vector<std::string>& names, Pose_repair_report* repair,
+                                  std::optional<CGAL::Surface_mesh<Point>> reference = std::nullopt) {
   if (repair) {
     const Pose_soup_repair r =
         repair_reference(ref, names[0], names.size(), [&](std::size_t i) -> const std::vector<Point>& { return positions[i]; });
@@ -318,7 +320,8 @@ Pose_set<Point> assemble_pose_set(Polygon_soup<Point> ref, std::vector<std::vect
     for (std::size_t i = 1; i < names.size(); ++i) positions[i] = r.apply(positions[i]);
     *repair = r.report;
   }
-  Pose_set<Point> set(reference_mesh_from_soup(ref, pose_label(0) + " (" + names[0] + ")"), names[0]);
+  if (!reference) reference.emplace(reference_mesh_from_soup(ref, pose_label(0) + " (" + names[0] + ")"));
+  Pose_set<Point> set(std::move(*reference), names[0]);
   for (std::size_t i = 1; i < names.size(); ++i) set.add_pose(std::move(positions[i]), names[i]);
   return set;
 }
@@ -350,6 +353,10 @@ Pose_set<Point> read_pose_set(const std::vector<std::string>& pose_arguments, in
                               Pose_repair_report* repair = nullptr) {
   const std::vector<std::string> files = expand_pose_arguments(pose_arguments);
   internal::Polygon_soup<Point> ref = internal::read_soup<Point>(files[0], internal::pose_label(0), repair != nullptr);
+  // Without repair pose 0 is checked first: a bad reference is reported
+  // before any later pose (with repair, the repair needs every pose).
+  std::optional<CGAL::Surface_mesh<Point>> reference;
+  if (!repair) reference.emplace(internal::reference_mesh_from_soup(ref, internal::pose_label(0) + " (" + files[0] + ")"));
   // The later poses in parallel, each into its own slot; the error reported
   // is that of the first bad pose, whatever the thread count.
   std::vector<std::vector<Point>> positions(files.size());
@@ -366,7 +373,7 @@ Pose_set<Point> read_pose_set(const std::vector<std::string>& pose_arguments, in
   });
   for (const std::exception_ptr& e : errors)
     if (e) std::rethrow_exception(e);
-  return internal::assemble_pose_set(std::move(ref), std::move(positions), files, repair);
+  return internal::assemble_pose_set(std::move(ref), std::move(positions), files, repair, std::move(reference));
 }
 
 
@@ -386,16 +393,16 @@ public:
   explicit Pose_file_sequence(const std::vector<std::string>& pose_arguments, Pose_repair_report* repair = nullptr)
       : m_files(expand_pose_arguments(pose_arguments)),
         m_reference_soup(internal::read_soup<Point>(m_files[0], internal::pose_label(0), repair != nullptr)) {
-    internal::Polygon_soup<Point> reference = m_reference_soup;
-    if (repair) {
-      m_repair.emplace(internal::repair_reference(m_reference_soup, m_files[0], m_files.size(), [&](std::size_t i) {
-        return internal::read_pose_positions(m_files[i], m_reference_soup, m_files[0], internal::pose_label(i), true);
-      }));
-      reference = internal::repaired_soup(m_reference_soup, *m_repair);
-      *repair = m_repair->report;
+    const std::string where = internal::pose_label(0) + " (" + m_files[0] + ")";
+    if (!repair) {
+      m_reference = Pose_set<Point>(internal::reference_mesh_from_soup(m_reference_soup, where), m_files[0]);
+      return;
     }
-    m_reference = Pose_set<Point>(
-        internal::reference_mesh_from_soup(reference, internal::pose_label(0) + " (" + m_files[0] + ")"), m_files[0]);
+    m_repair.emplace(internal::repair_reference(m_reference_soup, m_files[0], m_files.size(), [&](std::size_t i) {
+      return internal::read_pose_positions(m_files[i], m_reference_soup, m_files[0], internal::pose_label(i), true);
+    }));
+    *repair = m_repair->report;
+    m_reference = Pose_set<Point>(internal::reference_mesh_from_soup(internal::repaired_soup(m_reference_soup, *m_repair), where), m_files[0]);
   }
 
   std::size_t number_of_poses() const { return m_files.size(); }

@@ -143,12 +143,13 @@ public:
   }
   void prolong(const Hierarchy_level& coarse, const std::vector<Eigen::Vector3d>& coarse_q) {
     state.assign(m_l.size(), Eigen::Vector3d::Zero());
-    for (std::size_t c = 0; c < coarse.size(); ++c)
+    parallel_for_each_index(coarse.size(), 0, [&](std::size_t c) {  // each fine vertex has one parent
       for (std::int64_t f : coarse.fine[c])
         if (f >= 0) {
           const Eigen::Vector3d p = m_frames[f].project(coarse_q[c]);
           state[f] = p + m_frames[f].translation(p, m_l.position[f]);
         }
+    });
   }
   const Lattice_frame& frame(std::size_t i) const { return m_frames[i]; }
 
@@ -190,7 +191,7 @@ std::vector<std::vector<char>> near_sharp_edges(const Domain& d, const std::vect
 /// `singular_faces` is left empty: see `with_position_singularities()`.
 template <typename TriangleMesh>
 Position_field_report solve_position_field(const Field_problem<TriangleMesh>& p, const std::vector<Eigen::Vector3d>& fine_cross,
-                                           double h, int iterations, int threads, bool align_boundary,
+                                           double h, const Cross_field_options& o,
                                            std::vector<Eigen::Vector3d>& position) {
   const auto& levels = p.levels;
   Position_field_report report;
@@ -198,21 +199,21 @@ Position_field_report solve_position_field(const Field_problem<TriangleMesh>& p,
   report.levels = levels.size();
   std::vector<std::vector<Eigen::Vector3d>> cross(levels.size());
   cross[0] = fine_cross;
-  for (std::size_t k = 1; k < levels.size(); ++k) {
-    cross[k].resize(levels[k].size());
-    for (std::size_t c = 0; c < levels[k].size(); ++c) {
-      const Rosy_vertex rv = rosy_vertex(levels[k].normal[c], levels[k].metric[c].matrix());
-      const std::int64_t f = levels[k].fine[c][0];
-      const Eigen::Matrix3d R = rotation_between_normals(levels[k - 1].normal[f], levels[k].normal[c]);
-      cross[k][c] = from_whitened(rv, std::arg(whitened(rv, R * cross[k - 1][f])));
-    }
-  }
   const std::vector<std::vector<char>> near_sharp = near_sharp_edges(p.domain, levels);
-  with_threads(threads, [&] {
+  with_threads(o.threads, [&] {
+    for (std::size_t k = 1; k < levels.size(); ++k) {
+      cross[k].resize(levels[k].size());
+      parallel_for_each_index(levels[k].size(), o.threads, [&](std::size_t c) {
+        const Rosy_vertex rv = rosy_vertex(levels[k].normal[c], levels[k].metric[c].matrix());
+        const std::int64_t f = levels[k].fine[c][0];
+        const Eigen::Matrix3d R = rotation_between_normals(levels[k - 1].normal[f], levels[k].normal[c]);
+        cross[k][c] = from_whitened(rv, std::arg(whitened(rv, R * cross[k - 1][f])));
+      });
+    }
     coarse_to_fine(
-        levels, iterations, threads,
+        levels, sweeps_per_level(levels, o.iterations, o.lattice_cells), o.threads,
         [&](std::size_t k) {
-          return Position_solver(levels[k], cross[k], h, align_boundary ? &p.tangents[k] : nullptr, &near_sharp[k]);
+          return Position_solver(levels[k], cross[k], h, o.align_boundary ? &p.tangents[k] : nullptr, &near_sharp[k]);
         },
         [&](std::size_t k, Position_solver& solver) { if (k == 0) position = solver.state; },
         [](std::size_t, Position_solver&) {});
@@ -253,7 +254,8 @@ Position_field_report compute_position_field(const TriangleMesh& mesh, FaceMetri
                                              VertexPositionMap vertex_position_map, double number_of_faces,
                                              const NamedParameters& np = CGAL::parameters::default_values()) {
   if (!(number_of_faces > 0.)) throw std::invalid_argument("compute_position_field: number_of_faces must be positive");
-  const internal::Cross_field_options o(np);
+  internal::Cross_field_options o(np);
+  o.lattice_cells = number_of_faces;
   const internal::Field_problem<TriangleMesh> problem(mesh, internal::reference_point_map(mesh, np), face_metric_map,
                                                       face_guidance_map, internal::crease_cosine(np));
   std::vector<Eigen::Vector3d> cross, position;
@@ -261,8 +263,7 @@ Position_field_report compute_position_field(const TriangleMesh& mesh, FaceMetri
     cross.push_back(get(vertex_cross_map, problem.domain.vertices[v]));
   const double h = std::sqrt(internal::g_area(problem.domain, face_metric_map) / number_of_faces);
   const Position_field_report report = internal::with_position_singularities(
-      internal::solve_position_field(problem, cross, h, o.iterations, o.threads, o.align_boundary, position), problem,
-      cross, position);
+      internal::solve_position_field(problem, cross, h, o, position), problem, cross, position);
   for (std::size_t v = 0; v < problem.domain.number_of_vertices(); ++v) put(vertex_position_map, problem.domain.vertices[v], position[v]);
   return report;
 }
@@ -278,15 +279,15 @@ compute_fields(const TriangleMesh& mesh, FaceMetricMap face_metric_map, FaceGuid
                VertexCrossMap vertex_cross_map, VertexPositionMap vertex_position_map, double number_of_faces,
                const NamedParameters& np = CGAL::parameters::default_values()) {
   if (!(number_of_faces > 0.)) throw std::invalid_argument("compute_fields: number_of_faces must be positive");
-  const internal::Cross_field_options o(np);
+  internal::Cross_field_options o(np);
+  o.lattice_cells = number_of_faces;
   const internal::Field_problem<TriangleMesh> problem(mesh, internal::reference_point_map(mesh, np), face_metric_map,
                                                       face_guidance_map, internal::crease_cosine(np));
   std::vector<Eigen::Vector3d> cross, position;
   const Cross_field_report cross_report = internal::solve_cross_field(problem, o, cross);
   const double h = std::sqrt(internal::g_area(problem.domain, face_metric_map) / number_of_faces);
   const Position_field_report position_report = internal::with_position_singularities(
-      internal::solve_position_field(problem, cross, h, o.iterations, o.threads, o.align_boundary, position), problem,
-      cross, position);
+      internal::solve_position_field(problem, cross, h, o, position), problem, cross, position);
   for (std::size_t v = 0; v < problem.domain.number_of_vertices(); ++v) {
     put(vertex_cross_map, problem.domain.vertices[v], cross[v]);
     put(vertex_position_map, problem.domain.vertices[v], position[v]);

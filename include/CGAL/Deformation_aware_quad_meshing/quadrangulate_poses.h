@@ -32,6 +32,8 @@ struct Quadrangulation_report {
   int refinement_levels = 0;      ///< bisection passes over the reference before the fields (edges to one cell)
   std::size_t field_vertices = 0; ///< vertices the fields were solved on
   int sizing_attempts = 0;        ///< position-field solves to hit the face count
+  std::vector<std::size_t> attempt_faces;  ///< the face count each of them gave, in order
+  std::vector<double> attempt_scales;      ///< the lattice scale h of each of them
   std::size_t target_faces = 0, faces = 0;
   double seconds_metric = 0., seconds_fields = 0., seconds_extraction = 0.;
 };
@@ -101,7 +103,7 @@ Quad_embedding<TriangleMesh> embed_on_sheets(
 /// Named parameters: `pose_metric` (`Euclidean_metric()`), `extremal_combiner`
 /// (`Approximate_maximum_combiner()`), `orientation_guidance`
 /// (`Curvature_guidance()`), `number_of_output_faces` (1000; quads,
-/// matched within a few percent), `quad_dominant` (false: leftover triangles
+/// matched within `face_count_tolerance`, else the nearest of 16 attempts), `quad_dominant` (false: leftover triangles
 /// are mended into quads; true keeps them), `random_seed`, `guidance_salient_threshold`,
 /// `face_count_tolerance` (0.02), `crease_angle` (0: none), `number_of_iterations`, `guidance_weight`, `boundary_alignment`,
 /// `number_of_threads`, `progress_callback`, `vertex_point_map` (pose 0), `store_fields` (false).
@@ -122,7 +124,8 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   const bool cleanup = internal::choose(np, internal_np::quad_cleanup_t{}, true);
   const int relaxation = internal::choose(np, internal_np::relaxation_iterations_t{}, 10);
   if (!(target >= 1.)) throw std::invalid_argument("quadrangulate_poses: number_of_output_faces must be at least 1");
-  const internal::Cross_field_options field_options(np);
+  internal::Cross_field_options field_options(np);
+  field_options.lattice_cells = target;
   auto note = [&](const char* stage) { if (progress) progress(stage, 1.); };
 
   Quadrangulation<TriangleMesh> result;
@@ -266,14 +269,15 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   for (int attempt = 0; attempt < 16; ++attempt) {
     t0 = Clock::now();
     std::vector<Eigen::Vector3d> q;
-    Position_field_report position = internal::solve_position_field(problem, cross, h, field_options.iterations,
-                                                                     field_options.threads, field_options.align_boundary, q);
+    Position_field_report position = internal::solve_position_field(problem, cross, h, field_options, q);
     fields_s += seconds(t0);
     note("position field");
     t0 = Clock::now();
     Integer_parametrization_report integer;
-    internal::Integer_lattice lattice =
-        internal::build_integer_lattice(problem.domain, problem.levels[0], cross, q, h, integer);
+    internal::Integer_lattice lattice;
+    internal::with_threads(field_options.threads, [&] {
+      lattice = internal::build_integer_lattice(problem.domain, problem.levels[0], cross, q, h, integer, field_options.threads);
+    });
     if (!store_fields) internal::release(lattice.cross);  // nothing else reads the combed cross
     position.singular_faces = internal::position_singular_faces(problem.domain, lattice);
     internal::cancel_residuals(problem.domain, lattice, integer);
@@ -306,6 +310,8 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     if (cleanup && !quad_dominant) m = internal::Quad_cleanup(m, project).run(0, cleaned);
     extraction_s += seconds(t0);
     ++report.sizing_attempts;
+    report.attempt_faces.push_back(m.number_of_faces());
+    report.attempt_scales.push_back(h);
     const double count = double(m.number_of_faces());
     const double error = std::abs(count - target) / target;
     if (error < best_error) {

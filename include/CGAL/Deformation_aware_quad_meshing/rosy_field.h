@@ -87,7 +87,7 @@ public:
               std::uint64_t seed)
       : m_l(l), m_boundary(boundary_tangent), m_guidance_weight(guidance_weight), m_seed(seed) {
     m_v.resize(l.size());
-    for (std::size_t i = 0; i < l.size(); ++i) m_v[i] = rosy_vertex(l.normal[i], l.metric[i].matrix());
+    parallel_for_each_index(l.size(), 0, [&](std::size_t i) { m_v[i] = rosy_vertex(l.normal[i], l.metric[i].matrix()); });
   }
   /// One g-unit world vector per vertex: the cross representative.
   std::vector<Eigen::Vector3d> state;
@@ -161,13 +161,14 @@ public:
   /// From the coarser level's solution: project the parent's vector into this plane, g-normalise.
   void prolong(const Hierarchy_level& coarse, const std::vector<Eigen::Vector3d>& coarse_o) {
     state.assign(m_l.size(), Eigen::Vector3d::Zero());
-    for (std::size_t c = 0; c < coarse.size(); ++c)
+    parallel_for_each_index(coarse.size(), 0, [&](std::size_t c) {  // each fine vertex has one parent
       for (std::int64_t f : coarse.fine[c]) {
         if (f < 0) continue;
         const Eigen::Matrix3d R = rotation_between_normals(coarse.normal[c], m_l.normal[f]);
         const std::complex<double> u = whitened(m_v[f], R * coarse_o[c]);
         state[f] = from_whitened(m_v[f], std::arg(u));
       }
+    });
   }
 
   /// Period jump k from j to i by the summed angle over vector pairs (section 6.1):
@@ -352,6 +353,8 @@ private:
 /// Options of the cross-field solve, read from named parameters.
 struct Cross_field_options {
   int threads = 0, iterations = 20;
+  /// The lattice cell count the field is for (0: not known); see `sweeps_per_level()`.
+  double lattice_cells = 0.;
   double guidance_weight = 1.;
   bool align_boundary = true;
   unsigned seed = 0;
@@ -379,16 +382,22 @@ Cross_field_report solve_cross_field(const Field_problem<TriangleMesh>& p, const
   report.energy_after.assign(p.levels.size(), 0.);
   with_threads(o.threads, [&] {
     coarse_to_fine(
-        p.levels, o.iterations, o.threads,
+        p.levels, sweeps_per_level(p.levels, o.iterations, o.lattice_cells), o.threads,
         [&](std::size_t k) {
           return Rosy_solver(p.levels[k], o.align_boundary ? &p.tangents[k] : nullptr, o.guidance_weight, o.seed);
         },
         [&](std::size_t k, Rosy_solver& solver) {
           report.energy_after[k] = solver.energy(o.threads);
           if (k != 0) return;
-          for (std::size_t f = 0; f < p.domain.number_of_faces(); ++f) {
+          // Per face in parallel (sequential, this was half a second at 844k
+          // triangles), collected in face order.
+          std::vector<std::int8_t> index(p.domain.number_of_faces(), 0);
+          parallel_for_each_index(index.size(), o.threads, [&](std::size_t f) {
             const auto& t = p.domain.triangles[f];
-            const int s = (solver.period_jump(t[0], t[1]) + solver.period_jump(t[1], t[2]) + solver.period_jump(t[2], t[0])) % 4;
+            index[f] = std::int8_t((solver.period_jump(t[0], t[1]) + solver.period_jump(t[1], t[2]) + solver.period_jump(t[2], t[0])) % 4);
+          });
+          for (std::size_t f = 0; f < index.size(); ++f) {
+            const int s = index[f];
             if (s == 0) continue;
             const int q = s == 1 ? 1 : s == 3 ? -1 : 2;
             report.singularities.push_back({f, q});

@@ -139,7 +139,8 @@ inline int lattice_matching(const Lattice_frame& fa, const Lattice_frame& fb) {
 
 template <typename Domain>
 Integer_lattice build_integer_lattice(const Domain& d, const Hierarchy_level& finest, std::vector<Eigen::Vector3d> cross,
-                                      const std::vector<Eigen::Vector3d>& q, double h, Integer_parametrization_report& report) {
+                                      const std::vector<Eigen::Vector3d>& q, double h, Integer_parametrization_report& report,
+                                      int threads = 0) {
   const std::size_t nv = d.number_of_vertices(), nf = d.number_of_faces();
   Integer_lattice L;
   // Edges, sorted by (a, b): deterministic ids. Temporaries here are freed
@@ -153,7 +154,7 @@ Integer_lattice build_integer_lattice(const Domain& d, const Hierarchy_level& fi
         const auto key = std::minmax(d.triangles[f][k], d.triangles[f][(k + 1) % 3]);
         half.push_back({key.first, key.second, std::uint32_t(f), std::uint32_t(k)});
       }
-    std::sort(half.begin(), half.end());
+    parallel_sort_distinct(half.begin(), half.end(), threads);  // (a, b, face, slot) are distinct
     auto starts_edge = [&](std::size_t i) { return i == 0 || half[i][0] != half[i - 1][0] || half[i][1] != half[i - 1][1]; };
     std::size_t edges = 0;
     for (std::size_t i = 0; i < half.size(); ++i) edges += starts_edge(i);
@@ -181,8 +182,8 @@ Integer_lattice build_integer_lattice(const Domain& d, const Hierarchy_level& fi
   // its cross that matches its parent's, so tree edges get the identity.
   // Only the steps are kept per vertex, the frames are rebuilt from them
   // when needed (all of them were 61 MB of the peak at 844k triangles).
-  L.basis.reserve(nv);
-  for (std::size_t v = 0; v < nv; ++v) L.basis.push_back(lattice_frame(finest, v, cross[v], h).basis);
+  L.basis.resize(nv);
+  parallel_for_each_index(nv, threads, [&](std::size_t v) { L.basis[v] = lattice_frame(finest, v, cross[v], h).basis; });
   auto frame = [&](std::uint32_t v) { return Lattice_frame(finest.position[v], finest.normal[v], L.basis[v]); };
   {
     const Incident_edges incident = incident_edges(L.edge_vertices, nv);
@@ -214,22 +215,25 @@ Integer_lattice build_integer_lattice(const Domain& d, const Hierarchy_level& fi
   L.rotation.resize(ne);
   L.offset.resize(ne);
   L.continuous.resize(ne);
-  for (std::uint32_t a = 0; a < nv; ++a) {
-    const Lattice_frame fa = frame(a);
+  // Per vertex (its edges to higher vertices) and per face in parallel: each
+  // edge and face is written once, the counts are taken after.
+  parallel_for_each_index(nv, threads, [&](std::size_t a) {
+    const Lattice_frame fa = frame(std::uint32_t(a));
     for (std::size_t k = L.vertex_edge_offsets[a]; k < L.vertex_edge_offsets[a + 1]; ++k) {
       const std::uint32_t e = L.vertex_edges[k], b = L.edge_vertices[e][1];
       L.rotation[e] = lattice_matching(fa, frame(b));
-      if (L.rotation[e] != 0) ++report.combed_rotations;
       L.continuous[e] = fa.coordinates(fa.project(q[b]) - q[a]);
       L.offset[e] = Eigen::Vector2i(int(std::lround(L.continuous[e].x())), int(std::lround(L.continuous[e].y())));
     }
-  }
+  });
+  report.combed_rotations += std::size_t(std::count_if(L.rotation.begin(), L.rotation.end(), [](auto r) { return r != 0; }));
   L.cross_singular.assign(nf, 0);
-  for (std::size_t f = 0; f < nf; ++f) {
+  parallel_for_each_index(nf, threads, [&](std::size_t f) {
     const auto& t = d.triangles[f];
     const int s = L.to_first(t[0], t[1]) + L.to_first(t[1], t[2]) + L.to_first(t[2], t[0]);
-    if (((s % 4) + 4) % 4 != 0 || d.degenerate[f]) { L.cross_singular[f] = 1; ++report.cross_singular_faces; }
-  }
+    if (((s % 4) + 4) % 4 != 0 || d.degenerate[f]) L.cross_singular[f] = 1;
+  });
+  report.cross_singular_faces += std::size_t(std::count(L.cross_singular.begin(), L.cross_singular.end(), char(1)));
   return L;
 }
 

@@ -3,6 +3,7 @@
 #define CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTERNAL_LATTICE_FRAME_H
 
 #include <CGAL/Deformation_aware_quad_meshing/rosy_field.h>
+#include <CGAL/Deformation_aware_quad_meshing/internal/parallel.h>
 
 namespace CGAL {
 namespace Deformation_aware_quad_meshing {
@@ -15,6 +16,7 @@ struct Lattice_frame {
   Eigen::Matrix<double, 3, 2> basis;      // h o, h o_perp (world)
   Eigen::Matrix<double, 2, 3> inverse;    // lattice coordinates of a tangent vector
 
+  Lattice_frame() = default;
   Lattice_frame(const Eigen::Vector3d& p, const Eigen::Vector3d& n, const Eigen::Vector3d& o,
                 const Eigen::Vector3d& o_perp, double h)
       : Lattice_frame(p, n, (Eigen::Matrix<double, 3, 2>() << h * o, h * o_perp).finished()) {}
@@ -51,12 +53,12 @@ inline Lattice_frame lattice_frame(const Hierarchy_level& l, std::size_t i, cons
   return Lattice_frame(l.position[i], l.normal[i], o, quarter_turn(rosy_vertex(l.normal[i], l.metric[i].matrix()), o), h);
 }
 
-/// Lattice frames of a level: the local lattice of every vertex.
+/// Lattice frames of a level: the local lattice of every vertex (in
+/// parallel: every level's frames are made again in each sizing attempt).
 inline std::vector<Lattice_frame> lattice_frames(const Hierarchy_level& l, const std::vector<Eigen::Vector3d>& cross,
-                                                 double h) {
-  std::vector<Lattice_frame> frames;
-  frames.reserve(l.size());
-  for (std::size_t i = 0; i < l.size(); ++i) frames.push_back(lattice_frame(l, i, cross[i], h));
+                                                 double h, int threads = 0) {
+  std::vector<Lattice_frame> frames(l.size());
+  parallel_for_each_index(l.size(), threads, [&](std::size_t i) { frames[i] = lattice_frame(l, i, cross[i], h); });
   return frames;
 }
 

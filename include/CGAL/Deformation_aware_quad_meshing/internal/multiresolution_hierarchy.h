@@ -206,12 +206,32 @@ void gauss_seidel(const Hierarchy_level& l, int iterations, int threads, const U
       parallel_for_each_index(colour.size(), threads, [&](std::size_t k) { update(colour[k]); }, 512);
 }
 
+/// Vertices per lattice cell above which a level gets a quarter of the sweeps.
+constexpr double overresolved_vertices_per_cell = 16.;
+
+/// Gauss-Seidel sweeps per level: `iterations` on every level, except on
+/// levels with more than 16 vertices per lattice cell (`lattice_cells`; 0: not
+/// known), which get a quarter of them. Such a level resolves the lattice four
+/// times over along each direction; the next coarser one, which the solve
+/// starts from, already resolves it, and a sweep moves information by one
+/// edge, a sixteenth of a cell or less there, so the extra sweeps only polish.
+/// At 844k triangles and 10 000 quads the two finest levels (42 and 22
+/// vertices per cell) took 60 % of the smoothing. The shared sets at 4000
+/// quads have at most 6 vertices per cell: they are not touched.
+inline std::vector<int> sweeps_per_level(const std::vector<Hierarchy_level>& levels, int iterations, double lattice_cells) {
+  std::vector<int> sweeps(levels.size(), iterations);
+  if (lattice_cells > 0.)
+    for (std::size_t k = 0; k < levels.size(); ++k)
+      if (double(levels[k].size()) > overresolved_vertices_per_cell * lattice_cells) sweeps[k] = std::max(1, iterations / 4);
+  return sweeps;
+}
+
 /// Coarse-to-fine solve: make_solver(k) builds the solver of level k, which
 /// starts with init() on the coarsest level and prolong(coarser level, its
 /// state) elsewhere, is shown to before(k, solver), smoothed, then handed to
 /// finish(k, solver); its `state` vector seeds the next finer level.
 template <typename MakeSolver, typename Finish, typename Before>
-void coarse_to_fine(const std::vector<Hierarchy_level>& levels, int iterations, int threads,
+void coarse_to_fine(const std::vector<Hierarchy_level>& levels, const std::vector<int>& sweeps, int threads,
                     const MakeSolver& make_solver, const Finish& finish, const Before& before) {
   std::vector<Eigen::Vector3d> previous;
   for (std::size_t k = levels.size(); k-- > 0;) {
@@ -219,7 +239,7 @@ void coarse_to_fine(const std::vector<Hierarchy_level>& levels, int iterations, 
     if (k + 1 == levels.size()) solver.init();
     else solver.prolong(levels[k + 1], previous);
     before(k, solver);
-    solver.smooth(iterations, threads);
+    solver.smooth(sweeps[k], threads);
     finish(k, solver);
     previous = std::move(solver.state);
   }

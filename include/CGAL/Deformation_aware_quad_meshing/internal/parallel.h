@@ -2,11 +2,13 @@
 #ifndef CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTERNAL_PARALLEL_H
 #define CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTERNAL_PARALLEL_H
 
+#include <algorithm>
 #include <cstddef>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 #include <tbb/task_arena.h>
 #endif
 
@@ -54,6 +56,20 @@ void parallel_for_each_index(std::size_t n, int threads, const Body& body, std::
         for (std::size_t i = b; i < e; ++i) body(i);
       },
       grain);
+}
+
+/// Sorts [begin, end) in parallel unless threads == 1. For keys that are all
+/// distinct the order is the same whatever the thread count.
+template <typename Iterator>
+void parallel_sort_distinct(Iterator begin, Iterator end, int threads) {
+#ifdef CGAL_LINKED_WITH_TBB
+  if (threads != 1) {
+    tbb::parallel_sort(begin, end);
+    return;
+  }
+#endif
+  (void)threads;
+  std::sort(begin, end);
 }
 
 } // namespace internal
