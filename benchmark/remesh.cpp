@@ -52,7 +52,7 @@ void row(const std::string& name, const DAQM::Pose_set<>& poses, double faces, c
                      c.euler_characteristic == euler(ref) && c.quads == c.faces;
   std::printf("| %s | %zu x %zu | %s | %.0f | %zu | %zu | %s | %.2f | %.2f | %zu | %.2f | %.2f | %.0f |", name.c_str(),
               ref.number_of_faces(), poses.number_of_poses(), combine, faces, c.faces, c.irregular_vertices, valid ? "yes" : "NO",
-              r.report.seconds_metric, r.report.seconds_fields, r.report.sizing_attempts, r.report.seconds_extraction, total,
+              r.report.seconds_metric, r.report.seconds_fields, r.report.sizing_attempts(), r.report.seconds_extraction, total,
               peak_mb());
   for (const auto& p : daqm_bench::peer_remeshers) {
     if (!daqm_bench::peer_available(p)) continue;

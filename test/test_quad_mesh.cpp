@@ -117,7 +117,7 @@ TEST(QuadMesh, ClosedGenusZeroAndOneStayClosedWithTheirEulerCharacteristic) {
     EXPECT_EQ(t.quads, t.faces) << "genus " << genus;
     EXPECT_EQ(t.boundary_edges, 0u);
     EXPECT_EQ(t.euler_characteristic, 2 - 2 * genus);
-    EXPECT_NEAR(double(t.faces), 800., 40.) << "genus " << genus << " attempts " << r.report.sizing_attempts;
+    EXPECT_NEAR(double(t.faces), 800., 40.) << "genus " << genus << " attempts " << r.report.sizing_attempts();
     if (std::getenv("DAQM_DUMP")) CGAL::IO::write_polygon_mesh("/tmp/dev/genus" + std::to_string(genus) + ".obj", quad);
     EXPECT_LT(r.embedding.max_distance, 1e-9);
   }
@@ -218,7 +218,7 @@ TEST(QuadMesh, InputsFarFinerThanTheOutputGetFewerSweepsAndStillAGoodMesh) {
   EXPECT_TRUE(t.valid);
   EXPECT_EQ(t.quads, t.faces);
   EXPECT_EQ(t.euler_characteristic, 2);
-  EXPECT_NEAR(double(t.faces), 120., 6.) << "attempts " << r.report.sizing_attempts;
+  EXPECT_NEAR(double(t.faces), 120., 6.) << "attempts " << r.report.sizing_attempts();
   EXPECT_LE(t.irregular_vertices, 16u);
   EXPECT_EQ(r.report.integer_parametrization.position_singularities_after, 0u);
   EXPECT_LT(r.embedding.max_distance, 1e-9);
@@ -234,7 +234,6 @@ TEST(QuadMesh, FaceCountSearchKeepsTheNearestAttemptAndReportsEveryOne) {
     Mesh quad;
     const auto r = DAQM::quadrangulate_poses(poses.reference_mesh(), poses, quad, static_options(target));
     const auto& faces = r.report.attempt_faces;
-    ASSERT_EQ(faces.size(), std::size_t(r.report.sizing_attempts));
     ASSERT_EQ(r.report.attempt_scales.size(), faces.size());
     auto error = [&](std::size_t n) { return std::abs(double(n) - target) / target; };
     const std::size_t nearest = *std::min_element(faces.begin(), faces.end(), [&](std::size_t a, std::size_t b) { return error(a) < error(b); });

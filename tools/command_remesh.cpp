@@ -81,7 +81,7 @@ void run_remesh(Remesh_options& o) {
                          {"threads", o.threads}});
     j["output"] = counts;
     j["fields"] = {{"refinement_levels", r.refinement_levels}, {"vertices", r.field_vertices},
-                   {"lattice_scale", r.position_field.lattice_scale}, {"sizing_attempts", r.sizing_attempts},
+                   {"lattice_scale", r.position_field.lattice_scale}, {"sizing_attempts", r.sizing_attempts()},
                    {"attempt_faces", r.attempt_faces}, {"attempt_scales", r.attempt_scales},
                    {"cross_singularities", r.cross_field.singularities.size()},
                    {"position_singularities", r.position_field.singular_faces.size()}};

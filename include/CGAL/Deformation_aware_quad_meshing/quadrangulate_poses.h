@@ -31,9 +31,9 @@ struct Quadrangulation_report {
   Quad_cleanup_report cleanup;
   int refinement_levels = 0;      ///< bisection passes over the reference before the fields (edges to one cell)
   std::size_t field_vertices = 0; ///< vertices the fields were solved on
-  int sizing_attempts = 0;        ///< position-field solves to hit the face count
-  std::vector<std::size_t> attempt_faces;  ///< the face count each of them gave, in order
+  std::vector<std::size_t> attempt_faces;  ///< per position-field solve to hit the face count, the count it gave, in order
   std::vector<double> attempt_scales;      ///< the lattice scale h of each of them
+  int sizing_attempts() const { return int(attempt_faces.size()); }
   std::size_t target_faces = 0, faces = 0;
   double seconds_metric = 0., seconds_fields = 0., seconds_extraction = 0.;
 };
@@ -309,7 +309,6 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     Quad_cleanup_report cleaned;
     if (cleanup && !quad_dominant) m = internal::Quad_cleanup(m, project).run(0, cleaned);
     extraction_s += seconds(t0);
-    ++report.sizing_attempts;
     report.attempt_faces.push_back(m.number_of_faces());
     report.attempt_scales.push_back(h);
     const double count = double(m.number_of_faces());

@@ -56,9 +56,9 @@ inline Lattice_frame lattice_frame(const Hierarchy_level& l, std::size_t i, cons
 /// Lattice frames of a level: the local lattice of every vertex (in
 /// parallel: every level's frames are made again in each sizing attempt).
 inline std::vector<Lattice_frame> lattice_frames(const Hierarchy_level& l, const std::vector<Eigen::Vector3d>& cross,
-                                                 double h, int threads = 0) {
+                                                 double h) {
   std::vector<Lattice_frame> frames(l.size());
-  parallel_for_each_index(l.size(), threads, [&](std::size_t i) { frames[i] = lattice_frame(l, i, cross[i], h); });
+  parallel_for_each_index(l.size(), 0, [&](std::size_t i) { frames[i] = lattice_frame(l, i, cross[i], h); });
   return frames;
 }
 

@@ -214,7 +214,8 @@ constexpr double overresolved_vertices_per_cell = 16.;
 /// known), which get a quarter of them. Such a level resolves the lattice four
 /// times over along each direction; the next coarser one, which the solve
 /// starts from, already resolves it, and a sweep moves information by one
-/// edge, a sixteenth of a cell or less there, so the extra sweeps only polish.
+/// edge, a quarter of a cell side or less there, so 5 of 20 sweeps still
+/// cross a cell.
 /// At 844k triangles and 10 000 quads the two finest levels (42 and 22
 /// vertices per cell) took 60 % of the smoothing. The shared sets at 4000
 /// quads have at most 6 vertices per cell: they are not touched.
