@@ -5,6 +5,9 @@ add_executable(daqm_tests test_jacobian_metric.cpp test_combiners.cpp test_pose_
   test_cross_field.cpp test_quad_mesh.cpp test_integer_parametrization.cpp test_quad_cleanup.cpp test_evaluation.cpp
   test_face_graphs.cpp)
 target_link_libraries(daqm_tests PRIVATE Deformation_aware_quad_meshing GTest::gtest_main nlohmann_json::nlohmann_json)
+# Every test includes test_meshes.h (the package, CGAL, Eigen, GoogleTest):
+# parsed once, not in each of the ten translation units.
+target_precompile_headers(daqm_tests PRIVATE test_meshes.h)
 # OpenMesh, where installed, as one more FaceGraph the pipeline runs on.
 find_package(OpenMesh CONFIG QUIET)
 if(TARGET OpenMeshCore)

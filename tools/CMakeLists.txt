@@ -2,4 +2,6 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(daqm daqm.cpp command_metric.cpp command_remesh.cpp command_fields.cpp command_evaluate.cpp)
 target_link_libraries(daqm PRIVATE Deformation_aware_quad_meshing CLI11::CLI11 nlohmann_json::nlohmann_json)
+# The package, CGAL and CLI11 parsed once for the five translation units.
+target_precompile_headers(daqm PRIVATE commands.h <nlohmann/json.hpp>)
 install(TARGETS daqm)

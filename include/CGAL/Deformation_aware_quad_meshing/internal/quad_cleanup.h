@@ -127,7 +127,7 @@ public:
     report.valence_energy_after = valence_energy();
     report.slid_boundary_vertices = slide_boundary(4 * relaxation_iterations);
     report.relaxed_vertices = relax(relaxation_iterations);
-    for (int pass = 0; pass < 3; ++pass) {  // a moved vertex's neighbours may move in the next pass
+    for (int pass = 0; pass < 3; ++pass) {  // points still far once their vertex moved take another one
       const std::size_t moved = capture();
       report.captured_points += moved;
       if (moved == 0) break;
@@ -756,8 +756,11 @@ private:
   /// farthest from the quads (beyond `m_capture_distance` mean edges),
   /// farthest first, each take the nearest free vertex of the quad nearest to
   /// them, moved by at most 1.5 mean edges and only where no quad around it
-  /// gets a corner below 0.3 (or worse than it had). The vertices around a
-  /// moved one stay in this pass, so a protrusion takes one vertex per pass.
+  /// gets a corner below 0.3 (or worse than it had). A moved vertex stays for
+  /// the rest of the pass, its neighbours do not: along a rim (the hem of a
+  /// dress, a thin fold) a row of vertices must go onto it together. When the
+  /// neighbours waited for the next pass, every other vertex of the row went
+  /// down and the rim became a row of spikes (samba's hem at 4000 quads).
   /// Measured at 4000 quads, pose 0, passes 0 -> 3 (Hausdorff / diagonal,
   /// scaled Jacobian p5): samba 2.11 -> 1.36 %, 0.88 -> 0.83; horse 1.38 ->
   /// 1.07 %, 0.78; cube, cylinder unchanged (nothing that far).
@@ -805,7 +808,6 @@ private:
       if (w == none || (m_point[w] - p).norm() > 1.5 * m_mean_edge || !move_if_square(w, p, 0.3)) continue;
       m_surface_face[w] = m_capture[i].face;
       stays[w] = 1;
-      for (std::uint32_t n : neighbours(w)) stays[n] = 1;
       ++moved;
     }
     return moved;
