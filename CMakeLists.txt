@@ -54,6 +54,22 @@ if(DAQM_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
+# The reference manual (doxygen and graphviz from Debian): cmake --build build --target doc.
+option(DAQM_DOC_WARNINGS_AS_ERRORS "Fail the manual's build on any Doxygen warning" OFF)
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  set(DAQM_DOC_OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/doc)
+  if(DAQM_DOC_WARNINGS_AS_ERRORS)
+    set(DAQM_DOC_WARN_AS_ERROR FAIL_ON_WARNINGS)
+  else()
+    set(DAQM_DOC_WARN_AS_ERROR NO)
+  endif()
+  configure_file(doc/Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
+  add_custom_target(doc COMMAND ${CMAKE_COMMAND} -E make_directory ${DAQM_DOC_OUTPUT}
+                        COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
+                    COMMENT "Reference manual in ${DAQM_DOC_OUTPUT}/html" VERBATIM)
+endif()
+
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -8,4 +8,5 @@ apt-get install -y -qq --no-install-recommends \
   libcgal-dev libeigen3-dev libgmp-dev libmpfr-dev libboost-dev libtbb-dev \
   libcli11-dev nlohmann-json3-dev \
   libgtest-dev libbenchmark-dev \
-  libopenmesh-dev
+  libopenmesh-dev \
+  doxygen graphviz
