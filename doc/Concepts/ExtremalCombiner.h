@@ -32,8 +32,8 @@ public:
   /// Starts pass `pass` (0 first).
   void begin_pass(unsigned pass);
 
-  /// Adds g_0i of face `f` in pose `i`. Called concurrently for distinct faces; the result
-  /// must not depend on the order of the poses' calls for one face beyond rounding.
+  /// Adds g_0i of face `f` in pose `i`. Called concurrently for distinct faces; for one
+  /// face the poses come in increasing order.
   void add(std::size_t f, std::size_t i, const CGAL::Deformation_aware_quad_meshing::Tangent_tensor& g);
 
   /// Ends the pass; `true` asks for one more pass over the poses.
