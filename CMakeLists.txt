@@ -61,13 +61,24 @@ if(DOXYGEN_FOUND)
   set(DAQM_DOC_OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/doc)
   if(DAQM_DOC_WARNINGS_AS_ERRORS)
     set(DAQM_DOC_WARN_AS_ERROR FAIL_ON_WARNINGS)
+    set(DAQM_DOC_WARN_LOGFILE "")  # the warnings in the test's output
   else()
     set(DAQM_DOC_WARN_AS_ERROR NO)
   endif()
+  set(DAQM_DOC_WARN_LOGFILE ${DAQM_DOC_OUTPUT}/warnings.log)
   configure_file(doc/Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
   add_custom_target(doc COMMAND ${CMAKE_COMMAND} -E make_directory ${DAQM_DOC_OUTPUT}
                         COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
                     COMMENT "Reference manual in ${DAQM_DOC_OUTPUT}/html" VERBATIM)
+  if(DAQM_BUILD_TESTS)
+    # The test suite holds the manual to no warning: every public name documented, no broken reference.
+    set(DAQM_DOC_OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/doc-check)
+    set(DAQM_DOC_WARN_AS_ERROR FAIL_ON_WARNINGS)
+    set(DAQM_DOC_WARN_LOGFILE "")  # the warnings in the test's output
+    file(MAKE_DIRECTORY ${DAQM_DOC_OUTPUT})
+    configure_file(doc/Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile-check @ONLY)
+    add_test(NAME manual.no_doxygen_warnings COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile-check)
+  endif()
 endif()
 
 include(GNUInstallDirs)

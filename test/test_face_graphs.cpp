@@ -113,3 +113,46 @@ TEST(FaceGraphs, OpenMeshGivesTheSurfaceMeshPipelinesQuadMeshInEveryPose) {
   GTEST_SKIP() << "OpenMesh (libopenmesh-dev) was not found when the tests were configured";
 #endif
 }
+
+TEST(FaceGraphs, FieldFileOfAPolyhedronHoldsWhatTheSurfaceMeshsHolds) {
+  const Poses poses = DAQM::make_arm_poses(1);
+  const Mesh& mesh = poses.reference_mesh();
+  Polyhedron poly;
+  CGAL::copy_face_graph(mesh, poly);
+  // A field that only each face's place decides (its centroid): the two
+  // graphs may start a face at different corners.
+  auto centroid = [](const auto& g, auto f) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (auto v : CGAL::vertices_around_face(halfedge(f, g), g)) c += DAQM::internal::to_eigen(get(CGAL::vertex_point, g, v));
+    return Eigen::Vector3d(c / 3.);
+  };
+  auto write = [&](const auto& g, const std::string& name) {
+    using Graph_face = typename boost::graph_traits<std::decay_t<decltype(g)>>::face_descriptor;
+    const auto metric = boost::make_function_property_map<Graph_face>(
+        [&](Graph_face f) { return Eigen::Matrix3d(centroid(g, f).asDiagonal()); });
+    const auto guidance = boost::make_function_property_map<Graph_face>(
+        [&](Graph_face f) { return DAQM::Guidance_direction{centroid(g, f).normalized(), centroid(g, f).x()}; });
+    const std::string file = (std::filesystem::temp_directory_path() / name).string();
+    DAQM::write_field_ply(file, g, metric, guidance);
+    Mesh back;
+    DAQM::read_field_ply(file, back);
+    std::filesystem::remove(file);
+    return back;
+  };
+  const Mesh from_mesh = write(mesh, "daqm_fields_surface_mesh.ply");
+  const Mesh from_poly = write(poly, "daqm_fields_polyhedron.ply");
+  ASSERT_EQ(from_poly.number_of_vertices(), mesh.number_of_vertices());
+  ASSERT_EQ(from_poly.number_of_faces(), mesh.number_of_faces());
+  const auto metric_mesh = from_mesh.property_map<Face, Eigen::Matrix3d>("f:metric").first;
+  const auto metric_poly = from_poly.property_map<Face, Eigen::Matrix3d>("f:metric").first;
+  const auto guidance_poly = from_poly.property_map<Face, DAQM::Guidance_direction>("f:guidance").first;
+  for (Face f : from_poly.faces()) {
+    // Faces in the order the graphs list them, at the same places, with their fields.
+    // (Equal up to the order of the centroid's sum.)
+    const Eigen::Vector3d c = centroid(mesh, f);
+    EXPECT_LT((centroid(from_poly, f) - c).norm(), 1e-12) << "face " << std::size_t(f);
+    EXPECT_LT((metric_poly[f] - metric_mesh[f]).norm(), 1e-12) << "face " << std::size_t(f);
+    EXPECT_LT((metric_poly[f] - Eigen::Matrix3d(c.asDiagonal())).norm(), 1e-12) << "face " << std::size_t(f);
+    EXPECT_NEAR(guidance_poly[f].weight, c.x(), 1e-12) << "face " << std::size_t(f);
+  }
+}

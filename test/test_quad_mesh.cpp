@@ -342,6 +342,10 @@ TEST(QuadMesh, BadRequestsFailClearly) {
   const Poses poses(tri);
   Mesh quad;
   EXPECT_THROW(DAQM::quadrangulate_poses(poses.reference_mesh(), poses, quad, static_options(0.)), std::invalid_argument);
+  // An output mesh with vertices already: the embedding would have no entry for them.
+  Mesh occupied = tri;
+  EXPECT_THROW(DAQM::quadrangulate_poses(poses.reference_mesh(), poses, occupied, static_options(100.)), std::invalid_argument);
+  EXPECT_EQ(occupied.number_of_faces(), tri.number_of_faces());
   DAQM::Quad_embedding<Mesh> e;  // made for no vertices
   Mesh other = tri;
   EXPECT_THROW(DAQM::deform_to_pose(e, tri, poses.pose_point_map(0), other, other.points()), std::invalid_argument);

@@ -13,7 +13,7 @@ another one.
 \cgalHasModel `CGAL::Deformation_aware_quad_meshing::Approximate_maximum_combiner` (eq. 4, two passes; three when conservative)
 \cgalHasModel `CGAL::Deformation_aware_quad_meshing::Exact_maximum_combiner` (min det G subject to G >= g_0i for every i)
 \cgalHasModel `CGAL::Deformation_aware_quad_meshing::Minimum_combiner` (max det G subject to G <= g_0i for every i)
-\cgalHasModel `CGAL::Deformation_aware_quad_meshing::Blend_combiner` (the maximum and the average blended)
+\cgalHasModel `CGAL::Deformation_aware_quad_meshing::Blend_combiner` (the exact maximum and minimum blended)
 \cgalHasModel `CGAL::Deformation_aware_quad_meshing::Any_combiner` (one of the above chosen at run time by name)
 
 \sa `CGAL::Deformation_aware_quad_meshing::compute_deformation_metric()`

@@ -14,8 +14,11 @@ namespace Deformation_aware_quad_meshing {
 /// Principal curvatures at a vertex, signed with respect to `normal`
 /// (the mean of the incident unit face normals in the pose): k_max >= k_min.
 struct Principal_curvatures {
-  double k_max = 0., k_min = 0.;
-  Eigen::Vector3d d_max = Eigen::Vector3d::UnitX(), d_min = Eigen::Vector3d::UnitY(), normal = Eigen::Vector3d::UnitZ();
+  double k_max = 0.;                              ///< larger principal curvature
+  double k_min = 0.;                              ///< smaller principal curvature
+  Eigen::Vector3d d_max = Eigen::Vector3d::UnitX();  ///< unit principal direction of k_max
+  Eigen::Vector3d d_min = Eigen::Vector3d::UnitY();  ///< unit principal direction of k_min
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ(); ///< unit normal the signs refer to
   /// The shape operator k_max d_max d_max^T + k_min d_min d_min^T as a world tensor.
   Eigen::Matrix3d shape_operator() const {
     return k_max * d_max * d_max.transpose() + k_min * d_min * d_min.transpose();
@@ -117,7 +120,18 @@ inline Tangent_tensor face_shape_operator(const std::vector<Principal_curvatures
 /// on the `jet_fitting_rings`-ring (default 2, widened until at least ten
 /// points are fitted), signs relative to the vertex normal (mean of the incident unit face normals).
 ///
-/// Named parameters: `vertex_point_map`, `jet_fitting_rings`, `number_of_threads`.
+/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
+/// \tparam VertexCurvatureMap a writable property map, vertex -> `Principal_curvatures`
+/// \tparam NamedParameters a sequence of named parameters
+/// \param mesh the mesh
+/// \param curvature_map receives the curvatures of every vertex
+/// \param np optional named parameters among those below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map} the mesh's points; default its own \cgalParamNEnd
+///   \cgalParamNBegin{jet_fitting_rings} rings of neighbours fitted, default 2 \cgalParamNEnd
+///   \cgalParamNBegin{number_of_threads} worker threads, 0 = all cores (the result does not depend on it) \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <typename TriangleMesh, typename VertexCurvatureMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
 void estimate_principal_curvatures(const TriangleMesh& mesh, VertexCurvatureMap curvature_map,

@@ -19,15 +19,18 @@ namespace Deformation_aware_quad_meshing {
 /// \ingroup PkgDAQMRef
 /// What `compute_deformation_metric()` did.
 struct Deformation_metric_report {
-  std::size_t faces = 0, vertices = 0, poses = 0;
+  std::size_t faces = 0;     ///< faces of the reference
+  std::size_t vertices = 0;  ///< its vertices
+  std::size_t poses = 0;     ///< poses streamed, the reference included
   /// Face statuses per pose (degenerate or flipped faces are skipped for that pose).
   std::vector<Pose_face_counts> pose_faces;
-  std::size_t skipped_contributions = 0;
+  std::size_t skipped_contributions = 0;  ///< face-poses left out of the combination (degenerate or flipped)
   /// Faces without any valid contribution (degenerate in pose 0): their metric
   /// is the average of their neighbours' (breadth first), world tensors.
   std::size_t filled_faces = 0;
-  unsigned passes = 0;
-  double seconds_total = 0., seconds_curvature = 0.;
+  unsigned passes = 0;             ///< passes over the poses the combiner asked for
+  double seconds_total = 0.;       ///< wall time of the whole stage
+  double seconds_curvature = 0.;   ///< of it, the jet fitting of every pose
 };
 
 namespace internal {
@@ -79,11 +82,11 @@ using Pose_observer = std::function<void(std::size_t pose, const std::vector<Eig
 /// faces and allocated only once the poses are done: at 844k triangles, with
 /// the poses' data still held, they and a copy of the world tensors made the
 /// peak of the whole pipeline (629 MB of heap).
-template <typename TriangleMesh, typename PoseRange, typename PoseMetric, typename Combiner, typename Guidance,
-          typename NamedParameters>
+template <typename TriangleMesh, typename PoseRange, typename PoseMetric, typename ExtremalCombiner,
+          typename OrientationGuidance, typename NamedParameters>
 Deformation_metric_report compute_deformation_metric_on(const Triangle_domain<TriangleMesh>& domain,
                                                         const PoseRange& poses, const PoseMetric& metric,
-                                                        Combiner& combiner, const Guidance& guidance,
+                                                        ExtremalCombiner& combiner, const OrientationGuidance& guidance,
                                                         std::vector<Eigen::Matrix3d>& face_metric,
                                                         std::vector<Guidance_direction>& face_guidance,
                                                         const NamedParameters& np,
@@ -99,7 +102,7 @@ Deformation_metric_report compute_deformation_metric_on(const Triangle_domain<Tr
   using Domain = Triangle_domain<TriangleMesh>;
   const std::size_t nf = domain.number_of_faces(), np_ = poses.number_of_poses();
   constexpr bool fast_metric = internal::is_scaled_identity_metric<PoseMetric>::value;
-  constexpr bool no_guidance = internal::is_no_guidance<Guidance>::value;
+  constexpr bool no_guidance = internal::is_no_guidance<OrientationGuidance>::value;
   // A member, not necessarily constexpr: runtime-selected policies decide per object.
   const bool need_curvature = metric.requires_curvature || guidance.requires_curvature;
 
@@ -239,20 +242,46 @@ Deformation_metric_report compute_deformation_metric_on(const Triangle_domain<Tr
 /// pose (counted in the report); a face degenerate in pose 0 takes its
 /// neighbours' metric.
 ///
-/// Named parameters: `vertex_point_map` (pose 0; default the mesh's points),
-/// `number_of_threads` (0 = all), `jet_fitting_rings` (2), `progress_callback`,
-/// `pullback_cache_bytes` (256 MiB: multi-pass combiners replay the pulled-back
-/// metrics of the first pass when faces x poses x 24 bytes fit, else re-stream),
-/// `guidance_salient_threshold` (0.5): a pose's guidance direction counts only
-/// where its saliency (the length `guidance` returns, in [0, 1)) exceeds it, and
-/// then with weight 1; the face weight is the length of the 4-RoSy mean over all
-/// poses, in [0, 1] (poses that disagree or are not salient lower it).
-template <typename TriangleMesh, typename PoseRange, typename PoseMetric, typename Combiner, typename Guidance,
-          typename FaceMetricMap, typename FaceGuidanceMap,
+/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
+/// \tparam PoseRange a model of `PoseRange` on `TriangleMesh`
+/// \tparam PoseMetric a model of `PoseMetric`
+/// \tparam ExtremalCombiner a model of `ExtremalCombiner`
+/// \tparam OrientationGuidance a model of `OrientationGuidance`
+/// \tparam FaceMetricMap a writable property map, face -> `Eigen::Matrix3d`
+/// \tparam FaceGuidanceMap a writable property map, face -> `Guidance_direction`
+/// \tparam NamedParameters a sequence of named parameters
+///
+/// \param mesh the reference mesh (pose 0)
+/// \param poses the poses, pose 0 first
+/// \param metric the metric of each pose
+/// \param combiner combines the pulled-back metrics over the poses
+/// \param guidance the orientation guidance of each pose
+/// \param face_metric_map receives the combined metric of every face
+/// \param face_guidance_map receives the guidance direction and weight of every face
+/// \param np optional named parameters among those below
+///
+/// \return counts of the faces per pose and status, the passes and the timings
+///
+/// \pre `poses.number_of_poses() >= 1`, and every pose has the reference mesh's vertices
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map} pose 0's points; default the mesh's points \cgalParamNEnd
+///   \cgalParamNBegin{number_of_threads} worker threads, 0 = all cores (the result does not depend on it) \cgalParamNEnd
+///   \cgalParamNBegin{jet_fitting_rings} rings of the curvature fit, default 2 \cgalParamNEnd
+///   \cgalParamNBegin{progress_callback} called with a stage name and its fraction done \cgalParamNEnd
+///   \cgalParamNBegin{pullback_cache_bytes} 256 MiB: multi-pass combiners replay the pulled-back
+///     metrics of the first pass when faces x poses x 24 bytes fit, else the poses are streamed again \cgalParamNEnd
+///   \cgalParamNBegin{guidance_salient_threshold} 0.5: a pose's guidance direction counts only
+///     where its saliency (the length `guidance` returns, in [0, 1)) exceeds it, and then with
+///     weight 1; the face weight is the length of the 4-RoSy mean over all poses, in [0, 1]
+///     (poses that disagree or are not salient lower it) \cgalParamNEnd
+/// \cgalNamedParamsEnd
+template <typename TriangleMesh, typename PoseRange, typename PoseMetric, typename ExtremalCombiner,
+          typename OrientationGuidance, typename FaceMetricMap, typename FaceGuidanceMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
 Deformation_metric_report compute_deformation_metric(const TriangleMesh& mesh, const PoseRange& poses,
-                                                     const PoseMetric& metric, Combiner& combiner,
-                                                     const Guidance& guidance, FaceMetricMap face_metric_map,
+                                                     const PoseMetric& metric, ExtremalCombiner& combiner,
+                                                     const OrientationGuidance& guidance, FaceMetricMap face_metric_map,
                                                      FaceGuidanceMap face_guidance_map,
                                                      const NamedParameters& np = CGAL::parameters::default_values()) {
   const internal::Triangle_domain<TriangleMesh> domain(mesh, internal::reference_point_map(mesh, np));
@@ -272,6 +301,14 @@ Deformation_metric_report compute_deformation_metric(const TriangleMesh& mesh, c
 /// pose, the g-area, i.e. the number of unit squares of g. The paper writes
 /// det g; sqrt(det g) is the area element of g, so it is what equal element
 /// counts require (scaling g by s scales it by s, det g by s^2).
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
+/// \tparam FaceMetricMap a readable property map, face -> `Eigen::Matrix3d` (a world tangent tensor)
+/// \tparam NamedParameters a sequence of named parameters
+/// \param mesh the reference mesh
+/// \param face_metric_map the metric of every face
+/// \param np optional: `vertex_point_map`, pose 0's points (default the mesh's)
+/// \return the g-area
 template <typename TriangleMesh, typename FaceMetricMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
 double metric_complexity(const TriangleMesh& mesh, FaceMetricMap face_metric_map,
@@ -282,7 +319,13 @@ double metric_complexity(const TriangleMesh& mesh, FaceMetricMap face_metric_map
 
 /// \ingroup PkgDAQMRef
 /// Scales the metric in place so that its complexity equals `target`
-/// (normalisation to equal complexity, section 7); returns the factor.
+/// (normalisation to equal complexity, section 7).
+///
+/// \tparam TriangleMesh, FaceMetricMap, NamedParameters as for `metric_complexity()`, but `FaceMetricMap` is read-write
+/// \param mesh, face_metric_map, np as for `metric_complexity()`
+/// \param target the g-area wanted
+/// \return the factor applied
+/// \pre the metric's complexity is positive (else `std::invalid_argument`)
 template <typename TriangleMesh, typename FaceMetricMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
 double normalize_metric_complexity(const TriangleMesh& mesh, FaceMetricMap face_metric_map, double target,

@@ -23,11 +23,11 @@ namespace Deformation_aware_quad_meshing {
 /// How well the quad mesh, deformed into one pose, approximates that pose and
 /// how its quads are shaped there.
 struct Pose_evaluation {
-  std::size_t index = 0;
+  std::size_t index = 0;      ///< the pose
   Surface_distance distance;  ///< A = deformed quad mesh (split along shorter diagonals), B = input pose
   double hausdorff_relative = 0.;      ///< `distance.hausdorff` / bounding-box diagonal of pose 0
   double mean_distance_relative = 0.;  ///< `distance.mean` / the same diagonal
-  Quad_shape_statistics shape;
+  Quad_shape_statistics shape;  ///< the quads' corners and scaled Jacobians in the pose
   /// Distance of every input vertex (reference vertex index) to the deformed
   /// quad mesh; filled with `store_vertex_distances(true)`.
   std::vector<double> input_vertex_distance;
@@ -35,6 +35,8 @@ struct Pose_evaluation {
 
 /// \ingroup PkgDAQMRef
 /// The measures of one pose under the names reports use (JSON keys, CSV columns).
+/// \param p the evaluation of one pose
+/// \return (name, value) pairs, in a fixed order
 inline std::vector<std::pair<const char*, double>> named_measures(const Pose_evaluation& p) {
   return {{"hausdorff", p.distance.hausdorff},
           {"hausdorff_relative", p.hausdorff_relative},
@@ -51,17 +53,18 @@ inline std::vector<std::pair<const char*, double>> named_measures(const Pose_eva
 }
 
 /// \ingroup PkgDAQMRef
+/// What `evaluate_quad_mesh()` measures: the quad mesh's elements, and each pose.
 struct Quad_mesh_evaluation {
-  Mesh_element_counts counts;
+  Mesh_element_counts counts;  ///< of the quad mesh (the same in every pose)
   double bounding_box_diagonal = 0.;  ///< of pose 0
   /// Largest distance of a quad vertex from pose 0 before it was located
   /// there (0 up to rounding for meshes made on pose 0).
   double embedding_distance = 0.;
-  std::vector<Pose_evaluation> poses;
+  std::vector<Pose_evaluation> poses;  ///< one per pose, in order
   /// The worst value of each measure over the poses (largest distances and
   /// angle deviations, smallest angles and scaled Jacobians, largest angle).
   Pose_evaluation worst;
-  std::size_t worst_hausdorff_pose = 0;
+  std::size_t worst_hausdorff_pose = 0;  ///< the pose of the largest relative Hausdorff distance
 };
 
 namespace internal {
@@ -99,12 +102,32 @@ inline void keep_worst(Pose_evaluation& w, const Pose_evaluation& p, bool first)
 /// the input pose and quad shape (see `Pose_evaluation`), and the element
 /// counts once.
 ///
-/// Named parameters: `hausdorff_error_bound` (1e-4, relative to the
-/// bounding-box diagonal of pose 0), `number_of_points_on_faces` (about
-/// 20000 points per mesh for the mean distance),
-/// `store_vertex_distances` (false), `number_of_threads` (0 = all cores; poses
-/// are evaluated in parallel, each one sequentially, so the result does not
-/// depend on it), `progress_callback`, `vertex_point_map` (pose 0).
+/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
+/// \tparam PoseRange a model of `PoseRange` on `TriangleMesh`
+/// \tparam PolygonMesh a model of `FaceListGraph`
+/// \tparam NamedParameters a sequence of named parameters
+///
+/// \param reference_mesh the reference mesh (pose 0)
+/// \param poses the poses, pose 0 first
+/// \param quad_mesh the quad mesh (any polygons)
+/// \param embedding where every vertex of `quad_mesh` lies on `reference_mesh` (from `quadrangulate_poses()` or
+///   `embed_on_reference()`)
+/// \param np optional named parameters among those below
+///
+/// \return the element counts, every pose's distances and shape, and the worst of each
+///
+/// \pre `quad_mesh` has faces and `reference_mesh` is a triangle mesh (else `Input_error`)
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{hausdorff_error_bound} of the Hausdorff distances, relative to the bounding-box diagonal of
+///     pose 0, default 1e-4 \cgalParamNEnd
+///   \cgalParamNBegin{number_of_points_on_faces} points per mesh for the mean distance, default about 20000 \cgalParamNEnd
+///   \cgalParamNBegin{store_vertex_distances} keep the distance of every input vertex per pose, default `false` \cgalParamNEnd
+///   \cgalParamNBegin{number_of_threads} worker threads, 0 = all cores; poses are evaluated in parallel, each
+///     sequentially, so the result does not depend on it \cgalParamNEnd
+///   \cgalParamNBegin{progress_callback} called with a stage name and its fraction done \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map} pose 0's points; default the reference mesh's points \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <typename TriangleMesh, typename PoseRange, typename PolygonMesh,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
 Quad_mesh_evaluation evaluate_quad_mesh(const TriangleMesh& reference_mesh, const PoseRange& poses,
@@ -191,6 +214,12 @@ Quad_mesh_evaluation evaluate_quad_mesh(const TriangleMesh& reference_mesh, cons
 /// of pose 0) from pose 0: such a mesh was not made on this pose, and its
 /// deformation would be meaningless. The distance found is reported in
 /// `Quad_mesh_evaluation::embedding_distance`.
+///
+/// \tparam TriangleMesh, PoseRange, PolygonMesh, NamedParameters as for the overload with an embedding
+/// \param reference_mesh, poses, quad_mesh as for the overload with an embedding
+/// \param np its named parameters, and `maximum_embedding_distance` (relative, default 0.01)
+/// \return as for the overload with an embedding, with `embedding_distance` set
+/// \pre every vertex of `quad_mesh` lies within `maximum_embedding_distance` of pose 0 (else `Input_error`)
 template <typename TriangleMesh, typename PoseRange, typename PolygonMesh,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
 Quad_mesh_evaluation evaluate_quad_mesh(const TriangleMesh& reference_mesh, const PoseRange& poses,

@@ -15,7 +15,8 @@ namespace Deformation_aware_quad_meshing {
 /// [0, length/2], forearm beyond, bent at the elbow about z by linear blend
 /// skinning while the forearm stretches along its axis.
 struct Arm_example {
-  double length = 4., radius = 0.5;
+  double length = 4.;              ///< of the cylindrical part, on [0, length] along x (each cap adds a radius)
+  double radius = 0.5;             ///< of the cylinder and the caps
   int around = 48;                 ///< vertices per ring
   int along = 64;                  ///< rings on the cylindrical part
   int cap_rings = 12;              ///< rings per hemispherical cap
@@ -87,7 +88,7 @@ Pose_set<Point> make_arm_poses(std::size_t poses, const Arm_example& a = Arm_exa
 /// part in the later poses. The slit is a boundary loop that pose 0 cannot
 /// show: a remesher that joins the lips by closeness fills the open mouth.
 struct Mouth_example {
-  double radius = 1.;
+  double radius = 1.;                ///< of the sphere
   int around = 96;                   ///< vertices per latitude ring
   int rings = 48;                    ///< latitude bands, pole to pole (even)
   double mouth_half_width = 0.6;     ///< half the mouth's angular width, radians

@@ -20,12 +20,19 @@ namespace Deformation_aware_quad_meshing {
 /// The static baseline: g_0 alone (pose 0 must be streamed).
 class Reference_combiner {
 public:
+  /// Makes room for `faces` faces.
   void begin(std::size_t faces) { m_g.assign(faces, Tangent_tensor()); }
+  /// Pose 0 only, in the one pass.
   bool uses_pose(std::size_t pose, unsigned) const { return pose == 0; }
+  /// Nothing to prepare.
   void begin_pass(unsigned) {}
+  /// Keeps g of face `f` if `pose` is 0.
   void add(std::size_t f, std::size_t pose, const Tangent_tensor& g) { if (pose == 0) m_g[f] = g; }
+  /// One pass: always `false`.
   bool end_pass() { return false; }
+  /// g_0 of face `f`.
   Tangent_tensor result(std::size_t f) const { return m_g[f]; }
+  /// The name the tools use, "reference".
   static const char* name() { return "reference"; }
 
 private:
@@ -35,14 +42,21 @@ private:
 /// Average metric, equation (1), over the poses that contributed to the face.
 class Average_combiner {
 public:
+  /// Makes room for `faces` faces.
   void begin(std::size_t faces) { m_sum.assign(faces, Tangent_tensor()); m_count.assign(faces, 0); }
+  /// Every pose.
   bool uses_pose(std::size_t, unsigned) const { return true; }
+  /// Nothing to prepare.
   void begin_pass(unsigned) {}
+  /// Adds g to the sum of face `f`.
   void add(std::size_t f, std::size_t, const Tangent_tensor& g) { m_sum[f] += g; ++m_count[f]; }
+  /// One pass: always `false`.
   bool end_pass() { return false; }
+  /// The mean of the tensors added to face `f` (zero if none).
   Tangent_tensor result(std::size_t f) const {
     return m_count[f] ? m_sum[f] * (1. / double(m_count[f])) : Tangent_tensor();
   }
+  /// The name the tools use, "average".
   static const char* name() { return "average"; }
 
 private:
@@ -56,15 +70,20 @@ private:
 /// (<= 2 by Appendix A) and the result is c G, which dominates every g_0i.
 class Approximate_maximum_combiner {
 public:
+  /// With `conservative`, a third pass scales the result to dominate every g_0i.
   explicit Approximate_maximum_combiner(bool conservative = false) : m_conservative(conservative) {}
+  /// Makes room for `faces` faces.
   void begin(std::size_t faces) {
     m_average.begin(faces);
     m_direction.assign(faces, Eigen::Vector2d::UnitX());
     m_max.assign(faces, Eigen::Vector2d::Zero());
     m_factor.assign(faces, 1.);
   }
+  /// Every pose, in every pass.
   bool uses_pose(std::size_t, unsigned) const { return true; }
+  /// Pass 0 averages, pass 1 takes maxima along the average's eigenvectors, pass 2 the conservative factor.
   void begin_pass(unsigned pass) { m_pass = pass; }
+  /// Adds g of face `f` to what the current pass gathers.
   void add(std::size_t f, std::size_t pose, const Tangent_tensor& g) {
     if (m_pass == 0) return m_average.add(f, pose, g);
     if (m_pass == 1) {
@@ -74,14 +93,17 @@ public:
     }
     m_factor[f] = std::max(m_factor[f], unscaled(f).max_ratio(g));
   }
+  /// `true` after pass 0, and after pass 1 when conservative.
   bool end_pass() {
     if (m_pass == 0)
       for (std::size_t f = 0; f < m_direction.size(); ++f) m_direction[f] = m_average.result(f).major_eigenvector();
     return m_pass == 0 || (m_pass == 1 && m_conservative);
   }
+  /// G of face `f`: eigenvalues the maxima along the average's eigenvectors, times the conservative factor.
   Tangent_tensor result(std::size_t f) const { return unscaled(f) * m_factor[f]; }
   /// The per-face factor c of the conservative scaling (1 when not requested).
   double conservative_factor(std::size_t f) const { return m_factor[f]; }
+  /// The name the tools use, "max".
   static const char* name() { return "max"; }
 
 private:
@@ -107,17 +129,23 @@ private:
 template <bool Minimum>
 class Exact_extremum_combiner {
 public:
+  /// Streams the poses at most `max_passes` times (at least 2).
   explicit Exact_extremum_combiner(unsigned max_passes = 8) : m_max_passes(std::max(2u, max_passes)) {}
+  /// Makes room for `faces` faces.
   void begin(std::size_t faces) {
     m_state.assign(faces, internal::Loewner_support());
     m_changed.assign(faces, 0);
     m_unconverged = 0;
   }
+  /// Every pose, in every pass.
   bool uses_pose(std::size_t, unsigned) const { return true; }
+  /// Starts pass `pass`; the faces' change flags are cleared.
   void begin_pass(unsigned pass) { m_pass = pass; std::fill(m_changed.begin(), m_changed.end(), 0); }
+  /// Adds the constraint G >= g (G <= g for the minimum) to face `f`.
   void add(std::size_t f, std::size_t, const Tangent_tensor& g) {
     if (m_state[f].insert(Minimum ? g.inverse() : g)) m_changed[f] = 1;
   }
+  /// `true` while a pass changed the optimum of some face and `max_passes` is not reached.
   bool end_pass() {
     std::size_t changed = 0;
     for (char c : m_changed) changed += c;
@@ -127,13 +155,17 @@ public:
     if (m_passes >= m_max_passes) { m_unconverged = changed; return false; }
     return true;
   }
+  /// The extremum of face `f` (zero if it got nothing).
   Tangent_tensor result(std::size_t f) const {
     const auto& s = m_state[f];
     if (s.size == 0) return Tangent_tensor();
     return Minimum ? s.G.inverse() : s.G;
   }
+  /// Passes streamed so far.
   unsigned passes() const { return m_passes; }
+  /// Faces still changing when `max_passes` stopped the streaming (0 when converged).
   std::size_t unconverged_faces() const { return m_unconverged; }
+  /// The name the tools use, "exact-max" or "min".
   static const char* name() { return Minimum ? "min" : "exact-max"; }
 
 private:
@@ -150,24 +182,32 @@ using Minimum_combiner = Exact_extremum_combiner<true>;
 /// and squeezing matter); both exact extrema are streamed side by side.
 class Blend_combiner {
 public:
+  /// Weight `alpha` of the maximum; each extremum streams at most `max_passes` times.
   explicit Blend_combiner(double alpha = 0.5, unsigned max_passes = 8)
       : m_alpha(alpha), m_max(max_passes), m_min(max_passes) {}
+  /// Makes room for `faces` faces.
   void begin(std::size_t faces) { m_max.begin(faces); m_min.begin(faces); m_max_done = m_min_done = false; }
+  /// Every pose, in every pass.
   bool uses_pose(std::size_t, unsigned) const { return true; }
+  /// Starts pass `pass` of the extrema not yet converged.
   void begin_pass(unsigned pass) {
     if (!m_max_done) m_max.begin_pass(pass);
     if (!m_min_done) m_min.begin_pass(pass);
   }
+  /// Adds g of face `f` to both extrema still streaming.
   void add(std::size_t f, std::size_t pose, const Tangent_tensor& g) {
     if (!m_max_done) m_max.add(f, pose, g);
     if (!m_min_done) m_min.add(f, pose, g);
   }
+  /// `true` while one of the extrema needs another pass.
   bool end_pass() {
     if (!m_max_done) m_max_done = !m_max.end_pass();
     if (!m_min_done) m_min_done = !m_min.end_pass();
     return !(m_max_done && m_min_done);
   }
+  /// alpha G_max + (1 - alpha) G_min of face `f`.
   Tangent_tensor result(std::size_t f) const { return m_max.result(f) * m_alpha + m_min.result(f) * (1. - m_alpha); }
+  /// The name the tools use, "blend".
   static const char* name() { return "blend"; }
 
 private:

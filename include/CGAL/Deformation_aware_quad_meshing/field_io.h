@@ -3,7 +3,11 @@
 #define CGAL_DEFORMATION_AWARE_QUAD_MESHING_FIELD_IO_H
 
 #include <CGAL/Deformation_aware_quad_meshing/orientation_guidance.h>
+#include <CGAL/Deformation_aware_quad_meshing/parameters.h>
 #include <CGAL/Deformation_aware_quad_meshing/pose_set.h>
+#include <CGAL/Deformation_aware_quad_meshing/internal/triangle_domain.h>
+
+#include <CGAL/boost/graph/iterator.h>
 
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Surface_mesh/IO/PLY.h>
@@ -26,33 +30,78 @@ inline const std::array<const char*, 4>& guidance_property_names() {
   static const std::array<const char*, 4> n = {"d_x", "d_y", "d_z", "d_w"};
   return n;
 }
+
+/// A `Surface_mesh` copy of any `FaceListGraph` at the points of `vpm`, for
+/// CGAL's PLY writer, which writes a Surface_mesh's properties: its vertex i
+/// is the graph's vertex of index i, its faces are the graph's in their order
+/// (each from the same corner). Throws `Input_error` naming `file` when the
+/// faces do not make a manifold oriented surface.
+using Ply_mesh = CGAL::Surface_mesh<CGAL::Epick::Point_3>;
+template <typename FaceListGraph, typename VertexPointMap>
+Ply_mesh ply_copy(const FaceListGraph& mesh, VertexPointMap vpm, const std::string& file) {
+  const auto vim = CGAL::get_initialized_vertex_index_map(mesh);
+  Ply_mesh copy;
+  std::vector<Ply_mesh::Vertex_index> copied(num_vertices(mesh));
+  for (auto v : vertices(mesh)) {
+    const Eigen::Vector3d p = to_eigen(get(vpm, v));
+    copied[get(vim, v)] = copy.add_vertex(Ply_mesh::Point(p.x(), p.y(), p.z()));
+  }
+  std::vector<Ply_mesh::Vertex_index> corners;
+  for (auto f : faces(mesh)) {
+    corners.clear();
+    for (auto v : CGAL::vertices_around_face(halfedge(f, mesh), mesh)) corners.push_back(copied[get(vim, v)]);
+    if (copy.add_face(corners) == Ply_mesh::null_face())
+      throw Input_error("cannot write " + file + ": the mesh is not a manifold oriented surface");
+  }
+  return copy;
+}
+
+inline void write_binary_ply(const std::string& file, const Ply_mesh& mesh) {
+  std::ofstream out(file, std::ios::binary);
+  if (!out) throw Input_error("cannot write " + file);
+  CGAL::IO::set_binary_mode(out);
+  if (!CGAL::IO::write_PLY(out, mesh) || !out) throw Input_error("failed writing " + file);
+}
 } // namespace internal
 
 /// \ingroup PkgDAQMRef
 /// Writes the frame-free field file: the reference mesh (binary PLY) with,
 /// per face, the metric as a symmetric world tensor (`g_xx g_xy g_xz g_yy g_yz
 /// g_zz`) and the guidance as a world direction and weight (`d_x d_y d_z d_w`).
-template <typename Point, typename FaceMetricMap, typename FaceGuidanceMap>
-void write_field_ply(const std::string& file, CGAL::Surface_mesh<Point> mesh, FaceMetricMap metric,
-                     FaceGuidanceMap guidance) {
-  using F = typename CGAL::Surface_mesh<Point>::Face_index;
-  std::array<typename CGAL::Surface_mesh<Point>::template Property_map<F, double>, 10> maps;
+/// Vertices and faces are written in the order the graph lists them.
+///
+/// \tparam FaceListGraph a model of `FaceListGraph` (a `CGAL::Surface_mesh`, a `CGAL::Polyhedron_3`, ...)
+/// \tparam FaceMetricMap a readable property map, face -> `Eigen::Matrix3d`
+/// \tparam FaceGuidanceMap a readable property map, face -> `Guidance_direction`
+/// \tparam NamedParameters a sequence of named parameters
+/// \param file the PLY file to write
+/// \param mesh the reference mesh
+/// \param metric the metric of every face
+/// \param guidance the guidance of every face
+/// \param np optional: `vertex_point_map`, the points written (default the mesh's)
+/// \pre `file` can be written (else `Input_error`)
+template <typename FaceListGraph, typename FaceMetricMap, typename FaceGuidanceMap,
+          typename NamedParameters = CGAL::parameters::Default_named_parameters>
+void write_field_ply(const std::string& file, const FaceListGraph& mesh, FaceMetricMap metric, FaceGuidanceMap guidance,
+                     const NamedParameters& np = CGAL::parameters::default_values()) {
+  using F = internal::Ply_mesh::Face_index;
+  internal::Ply_mesh copy = internal::ply_copy(mesh, internal::reference_point_map(mesh, np), file);
+  std::array<internal::Ply_mesh::Property_map<F, double>, 10> maps;
   const auto& tn = internal::tensor_property_names();
   const auto& gn = internal::guidance_property_names();
-  for (int k = 0; k < 6; ++k) maps[k] = mesh.template add_property_map<F, double>(std::string("f:") + tn[k], 0.).first;
-  for (int k = 0; k < 4; ++k) maps[6 + k] = mesh.template add_property_map<F, double>(std::string("f:") + gn[k], 0.).first;
+  for (int k = 0; k < 6; ++k) maps[k] = copy.add_property_map<F, double>(std::string("f:") + tn[k], 0.).first;
+  for (int k = 0; k < 4; ++k) maps[6 + k] = copy.add_property_map<F, double>(std::string("f:") + gn[k], 0.).first;
   const int idx[6][2] = {{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}};
-  for (F f : mesh.faces()) {
-    const Eigen::Matrix3d g = get(metric, f);
-    for (int k = 0; k < 6; ++k) maps[k][f] = g(idx[k][0], idx[k][1]);
+  std::size_t i = 0;
+  for (auto f : faces(mesh)) {
+    const F g(static_cast<F::size_type>(i++));
+    const Eigen::Matrix3d m = get(metric, f);
+    for (int k = 0; k < 6; ++k) maps[k][g] = m(idx[k][0], idx[k][1]);
     const Guidance_direction d = get(guidance, f);
-    for (int k = 0; k < 3; ++k) maps[6 + k][f] = d.direction[k];
-    maps[9][f] = d.weight;
+    for (int k = 0; k < 3; ++k) maps[6 + k][g] = d.direction[k];
+    maps[9][g] = d.weight;
   }
-  std::ofstream out(file, std::ios::binary);
-  if (!out) throw Input_error("cannot write " + file);
-  CGAL::IO::set_binary_mode(out);
-  if (!CGAL::IO::write_PLY(out, mesh) || !out) throw Input_error("failed writing " + file);
+  internal::write_binary_ply(file, copy);
 }
 
 /// \ingroup PkgDAQMRef
@@ -60,34 +109,47 @@ void write_field_ply(const std::string& file, CGAL::Surface_mesh<Point> mesh, Fa
 /// vertex (property `name`, indexed by vertex index) and a colour for viewers
 /// without colour maps: a diverging green-white-red ramp over [-range, range]
 /// when `signed_values`, else white-to-red over [0, range].
-template <typename Point, typename PosePointMap>
-void write_vertex_scalar_ply(const std::string& file, CGAL::Surface_mesh<Point> mesh, PosePointMap pose_point_map,
+///
+/// \tparam FaceListGraph a model of `FaceListGraph`
+/// \tparam PosePointMap a readable vertex point map on the mesh
+/// \param file the PLY file to write
+/// \param mesh the mesh
+/// \param pose_point_map the points written
+/// \param values one scalar per vertex, by the mesh's vertex index
+/// \param name the PLY property's name
+/// \param range the value at which the colour ramp saturates
+/// \param signed_values whether the ramp is diverging
+/// \pre one value per vertex (else `std::invalid_argument`); `file` can be written (else `Input_error`)
+template <typename FaceListGraph, typename PosePointMap>
+void write_vertex_scalar_ply(const std::string& file, const FaceListGraph& mesh, PosePointMap pose_point_map,
                              const std::vector<double>& values, const std::string& name, double range,
                              bool signed_values) {
-  using V = typename CGAL::Surface_mesh<Point>::Vertex_index;
-  if (values.size() != mesh.number_of_vertices())
+  using V = internal::Ply_mesh::Vertex_index;
+  if (values.size() != num_vertices(mesh))
     throw std::invalid_argument("write_vertex_scalar_ply: " + std::to_string(values.size()) + " values for " +
-                                std::to_string(mesh.number_of_vertices()) + " vertices");
-  auto scalar = mesh.template add_property_map<V, double>("v:" + name, 0.).first;
-  auto colour = mesh.template add_property_map<V, CGAL::IO::Color>("v:color").first;
+                                std::to_string(num_vertices(mesh)) + " vertices");
+  internal::Ply_mesh copy = internal::ply_copy(mesh, pose_point_map, file);
+  auto scalar = copy.add_property_map<V, double>("v:" + name, 0.).first;
+  auto colour = copy.add_property_map<V, CGAL::IO::Color>("v:color").first;
   const double r = range > 0. ? range : 1.;
-  for (V v : mesh.vertices()) {
-    mesh.point(v) = get(pose_point_map, v);
+  for (V v : copy.vertices()) {
     const double x = values[std::size_t(v)];
     scalar[v] = x;
     const double t = std::clamp(std::abs(x) / r, 0., 1.);
     const auto fade = static_cast<unsigned char>(255. * (1. - t));
     colour[v] = !signed_values || x >= 0. ? CGAL::IO::Color(255, fade, fade) : CGAL::IO::Color(fade, 255, fade);
   }
-  std::ofstream out(file, std::ios::binary);
-  if (!out) throw Input_error("cannot write " + file);
-  CGAL::IO::set_binary_mode(out);
-  if (!CGAL::IO::write_PLY(out, mesh) || !out) throw Input_error("failed writing " + file);
+  internal::write_binary_ply(file, copy);
 }
 
 /// \ingroup PkgDAQMRef
 /// Reads a field file written by `write_field_ply()` into `mesh` and the two
 /// face property maps (created on `mesh` as "f:metric" and "f:guidance").
+///
+/// \tparam Point the mesh's point type
+/// \param file the PLY file to read
+/// \param mesh receives the mesh and its two face properties (cleared first)
+/// \pre `file` is a field file of a manifold oriented mesh (else `Input_error`, naming the file and face)
 template <typename Point>
 void read_field_ply(const std::string& file, CGAL::Surface_mesh<Point>& mesh) {
   using F = typename CGAL::Surface_mesh<Point>::Face_index;
@@ -132,6 +194,10 @@ void read_field_ply(const std::string& file, CGAL::Surface_mesh<Point>& mesh) {
 /// 0001.obj, ... (`extension` with its dot), with as many digits as the last
 /// index needs beyond four, so that `read_pose_set()`, which sorts a folder
 /// by name, reads them back in order.
+/// \param index the pose
+/// \param count the poses in the folder
+/// \param extension the extension, with its dot
+/// \return the file name, without folder
 inline std::string pose_file_name(std::size_t index, std::size_t count, const std::string& extension) {
   int digits = 4;
   for (std::size_t last = count > 0 ? count - 1 : 0; last >= 10000; last /= 10) ++digits;

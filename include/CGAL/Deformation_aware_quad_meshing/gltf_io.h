@@ -111,6 +111,11 @@ std::vector<std::uint32_t> gltf_triangles(const PolygonMesh& mesh, VertexIndexMa
 ///
 /// \tparam PolygonMesh a model of `FaceListGraph`
 /// \tparam PoseRange a model of `PoseRange` on `mesh`
+/// \param file the `.glb` file to write
+/// \param mesh the mesh
+/// \param poses its poses, pose 0 first
+/// \param options the animation's frame rate and whether there is one
+/// \pre `poses.number_of_poses() >= 1` (else `std::invalid_argument`)
 template <typename PolygonMesh, typename PoseRange>
 void write_gltf(const std::string& file, const PolygonMesh& mesh, const PoseRange& poses,
                 const Gltf_options& options = Gltf_options()) {
@@ -380,6 +385,11 @@ Pose_set<Point> read_gltf_pose_set(const std::string& file, Pose_repair_report* 
 /// as `read_pose_set()` does (exporters split vertices along UV seams, which
 /// the repair merges: they coincide in every pose). Throws `Input_error`
 /// naming the file and the accessor, primitive or target otherwise.
+///
+/// \tparam Point the point type of the pose set
+/// \param file the glTF file
+/// \param repair if not null, repair the reference and write what changed there
+/// \return the pose set
 template <typename Point = CGAL::Epick::Point_3>
 Pose_set<Point> read_gltf_pose_set(const std::string& file, Pose_repair_report* repair = nullptr) {
   // A member of the wrong JSON type (a string where a count belongs, say)

@@ -113,7 +113,11 @@ private:
 
 /// Counts of the face statuses of one pose.
 struct Pose_face_counts {
-  std::size_t valid = 0, degenerate_reference = 0, degenerate = 0, flipped = 0;
+  std::size_t valid = 0;                 ///< faces with an invertible Jacobian
+  std::size_t degenerate_reference = 0;  ///< faces degenerate in pose 0
+  std::size_t degenerate = 0;            ///< faces degenerate in this pose
+  std::size_t flipped = 0;               ///< faces whose orientation flips in this pose
+  /// Counts one face of status `s`.
   void add(Face_pose_status s) {
     switch (s) {
       case Face_pose_status::valid: ++valid; break;
@@ -127,10 +131,20 @@ struct Pose_face_counts {
 /// \ingroup PkgDAQMRef
 /// Per-face Jacobians J_0i (section 4.2) of the map from the reference pose
 /// (the mesh's `vertex_point_map`) to the pose `pose_point_map`, as 2x2
-/// matrices between orthonormal face frames; the frames go to the optional
-/// maps. Faces that are not `valid` get a zero Jacobian.
+/// matrices between orthonormal face frames (`reference_face_frames()` in pose
+/// 0, the same rule in the pose). Faces that are not `valid` get a zero Jacobian.
 ///
-/// Named parameters: `vertex_point_map`, `number_of_threads`.
+/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
+/// \tparam PosePointMap a readable vertex point map on `TriangleMesh`
+/// \tparam FaceJacobianMap a writable property map, face -> `Eigen::Matrix2d`
+/// \tparam FaceStatusMap a writable property map, face -> `Face_pose_status`
+/// \tparam NamedParameters a sequence of named parameters
+/// \param mesh the reference mesh (pose 0)
+/// \param pose_point_map the points of the pose
+/// \param jacobian_map receives J_0i of every face
+/// \param status_map receives the status of every face in the pose
+/// \param np optional: `vertex_point_map` (pose 0's points, default the mesh's) and `number_of_threads` (0 = all cores)
+/// \return the faces of each status
 template <typename TriangleMesh, typename PosePointMap, typename FaceJacobianMap, typename FaceStatusMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
 Pose_face_counts face_jacobians(const TriangleMesh& mesh, PosePointMap pose_point_map, FaceJacobianMap jacobian_map,
@@ -158,6 +172,15 @@ Pose_face_counts face_jacobians(const TriangleMesh& mesh, PosePointMap pose_poin
 /// faces, each carried from its face planes to the vertex planes (rotation
 /// about n_t x n_v, in pose 0 and in the pose), averaged with area weights.
 /// The vertex frames are those of `vertex_tangent_frame()` on both sides.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
+/// \tparam PosePointMap a readable vertex point map on `TriangleMesh`
+/// \tparam VertexJacobianMap a writable property map, vertex -> `Eigen::Matrix2d`
+/// \tparam NamedParameters a sequence of named parameters
+/// \param mesh the reference mesh (pose 0)
+/// \param pose_point_map the points of the pose
+/// \param jacobian_map receives the Jacobian of every vertex (zero where no incident face is valid)
+/// \param np optional: `vertex_point_map` (pose 0's points, default the mesh's) and `number_of_threads` (0 = all cores)
 template <typename TriangleMesh, typename PosePointMap, typename VertexJacobianMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
 void vertex_jacobians(const TriangleMesh& mesh, PosePointMap pose_point_map, VertexJacobianMap jacobian_map,
@@ -202,6 +225,13 @@ void vertex_jacobians(const TriangleMesh& mesh, PosePointMap pose_point_map, Ver
 /// package expresses face tensors: n the unit normal, e1 along the face's
 /// first halfedge (from its source to its target). Degenerate faces get a
 /// frame from their vertex normals.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
+/// \tparam FaceFrameMap a writable property map, face -> `Tangent_frame`
+/// \tparam NamedParameters a sequence of named parameters
+/// \param mesh the reference mesh
+/// \param frame_map receives the frame of every face
+/// \param np optional: `vertex_point_map`, pose 0's points (default the mesh's)
 template <typename TriangleMesh, typename FaceFrameMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
 void reference_face_frames(const TriangleMesh& mesh, FaceFrameMap frame_map,

@@ -29,12 +29,24 @@ namespace Deformation_aware_quad_meshing {
 /// `non_manifold_edges` is 0 for any mesh that loaded; pinched (non-manifold)
 /// vertices are counted.
 struct Mesh_element_counts {
-  std::size_t faces = 0, quads = 0, triangles = 0, other_faces = 0, vertices = 0, edges = 0;
-  std::size_t irregular_vertices = 0, boundary_edges = 0, non_manifold_edges = 0, non_manifold_vertices = 0;
-  long euler_characteristic = 0;
+  std::size_t faces = 0;                  ///< all faces
+  std::size_t quads = 0;                  ///< faces of degree 4
+  std::size_t triangles = 0;              ///< faces of degree 3
+  std::size_t other_faces = 0;            ///< faces of any other degree
+  std::size_t vertices = 0;               ///< vertices
+  std::size_t edges = 0;                  ///< edges
+  std::size_t irregular_vertices = 0;     ///< as defined above
+  std::size_t boundary_edges = 0;         ///< edges with a face on one side only
+  std::size_t non_manifold_edges = 0;     ///< edges with more than two faces (0 for a halfedge graph)
+  std::size_t non_manifold_vertices = 0;  ///< pinched vertices
+  long euler_characteristic = 0;          ///< vertices - edges + faces
 };
 
 /// \ingroup PkgDAQMRef
+/// Counts the elements of `mesh` as `Mesh_element_counts` defines them.
+/// \tparam PolygonMesh a model of `FaceListGraph`
+/// \param mesh the mesh
+/// \return its counts
 template <typename PolygonMesh>
 Mesh_element_counts count_mesh_elements(const PolygonMesh& mesh) {
   Mesh_element_counts c;
@@ -73,11 +85,13 @@ Mesh_element_counts count_mesh_elements(const PolygonMesh& mesh) {
 /// for a concave or folded one. A corner with a zero-length edge counts as
 /// angle 0 and scaled Jacobian 0.
 struct Quad_shape_statistics {
-  std::size_t quads = 0;
+  std::size_t quads = 0;                        ///< quads measured
   double corner_angle_deviation_mean_deg = 0.;  ///< mean of |angle - 90 deg| over corners
   double corner_angle_deviation_p95_deg = 0.;   ///< 95th percentile of |angle - 90 deg|
-  double min_angle_deg = 0., max_angle_deg = 0.;
-  double scaled_jacobian_min = 0., scaled_jacobian_p5 = 0.;  ///< over quads
+  double min_angle_deg = 0.;        ///< smallest corner angle
+  double max_angle_deg = 0.;        ///< largest corner angle
+  double scaled_jacobian_min = 0.;  ///< smallest scaled Jacobian over quads
+  double scaled_jacobian_p5 = 0.;   ///< its 5th percentile over quads
 };
 
 namespace internal {
@@ -94,6 +108,11 @@ inline double percentile(std::vector<double>& values, double fraction) {
 
 /// \ingroup PkgDAQMRef
 /// Corner angles and scaled Jacobians of the quads of `mesh` at the points of `vpm`.
+/// \tparam PolygonMesh a model of `FaceListGraph`
+/// \tparam VertexPointMap a readable vertex point map on `PolygonMesh`
+/// \param mesh the mesh
+/// \param vpm its points
+/// \return the statistics, over its quads only
 template <typename PolygonMesh, typename VertexPointMap>
 Quad_shape_statistics quad_shape_statistics(const PolygonMesh& mesh, VertexPointMap vpm) {
   constexpr double degrees = 180. / 3.14159265358979323846;

@@ -12,9 +12,12 @@ namespace CGAL {
 namespace Deformation_aware_quad_meshing {
 
 /// \ingroup PkgDAQMRef
-/// What a `PoseMetric` (and a `GuidanceField`) sees of one face in one pose.
+/// What a `PoseMetric` (and an `OrientationGuidance`) sees of one face in one pose.
 struct Face_pose_data {
+  /// @{
+  /// Indices of the face and of the pose.
   std::size_t face = 0, pose = 0;
+  /// @}
   Tangent_frame frame;            ///< orthonormal frame of the face in the pose
   Eigen::Matrix2d jacobian;       ///< J_0i: reference face frame -> pose face frame
   Tangent_tensor shape_operator;  ///< signed S_i in `frame` (only when curvature is requested)
@@ -24,29 +27,44 @@ struct Face_pose_data {
 /// Euclidean metric g_i = I of every pose. Its pullback is J^T J, which the
 /// driver computes from edge Gram matrices without pose frames.
 struct Euclidean_metric {
+  /// No curvature needed.
   static constexpr bool requires_curvature = false;
+  /// g_i = I: pulled back from edge Gram matrices.
   static constexpr bool is_scaled_identity = true;
+  /// s = 1 of g_i = s I.
   double scale() const { return 1.; }
+  /// The identity.
   Tangent_tensor operator()(const Face_pose_data&) const { return Tangent_tensor::identity(); }
 };
 
 /// Uniform isotropic metric g_i = s I.
 struct Uniform_metric {
+  /// No curvature needed.
   static constexpr bool requires_curvature = false;
+  /// g_i = s I: pulled back from edge Gram matrices.
   static constexpr bool is_scaled_identity = true;
+  /// The factor s.
   double s = 1.;
+  /// g_i = `scale` I.
   explicit Uniform_metric(double scale = 1.) : s(scale) {}
+  /// The factor s.
   double scale() const { return s; }
+  /// s times the identity.
   Tangent_tensor operator()(const Face_pose_data&) const { return Tangent_tensor::identity(s); }
 };
 
 /// Shape-operator metric |S_i| + eps I (Heckbert-Garland): absolute principal
 /// curvatures, since S is indefinite on saddles; eps = regularization / mesh scale.
 struct Shape_operator_metric {
+  /// Reads the shape operator of every pose.
   static constexpr bool requires_curvature = true;
+  /// Not isotropic.
   static constexpr bool is_scaled_identity = false;
+  /// eps relative to the mesh scale (eps = regularization / bounding-box diagonal).
   double regularization = 1.;
+  /// eps = `eps_relative` / mesh scale.
   explicit Shape_operator_metric(double eps_relative = 1.) : regularization(eps_relative) {}
+  /// |S_i| + eps I in the face frame.
   Tangent_tensor operator()(const Face_pose_data& d) const {
     return d.shape_operator.absolute() + Tangent_tensor::identity(regularization / d.mesh_scale);
   }
@@ -54,10 +72,15 @@ struct Shape_operator_metric {
 
 /// Normal-error metric S_i^T S_i + eps^2 I (Kovacs et al.); eps as above.
 struct Shape_operator_squared_metric {
+  /// Reads the shape operator of every pose.
   static constexpr bool requires_curvature = true;
+  /// Not isotropic.
   static constexpr bool is_scaled_identity = false;
+  /// eps relative to the mesh scale (eps = regularization / bounding-box diagonal).
   double regularization = 1.;
+  /// eps = `eps_relative` / mesh scale.
   explicit Shape_operator_squared_metric(double eps_relative = 1.) : regularization(eps_relative) {}
+  /// S_i^T S_i + eps^2 I in the face frame.
   Tangent_tensor operator()(const Face_pose_data& d) const {
     const Eigen::Matrix2d S = d.shape_operator.matrix();
     const double eps = regularization / d.mesh_scale;
@@ -69,10 +92,15 @@ struct Shape_operator_squared_metric {
 /// tensor (Eigen::Matrix3d) that is restricted to the pose face's plane.
 template <typename WorldTensorFunction>
 struct Tensor_map_metric {
+  /// No curvature needed.
   static constexpr bool requires_curvature = false;
+  /// Not isotropic.
   static constexpr bool is_scaled_identity = false;
+  /// The user's function `(pose, face) -> Eigen::Matrix3d`.
   WorldTensorFunction tensor;
+  /// Takes the user's function.
   explicit Tensor_map_metric(WorldTensorFunction f) : tensor(std::move(f)) {}
+  /// The user's world tensor restricted to the pose face's plane.
   Tangent_tensor operator()(const Face_pose_data& d) const { return d.frame.local(tensor(d.pose, d.face)); }
 };
 

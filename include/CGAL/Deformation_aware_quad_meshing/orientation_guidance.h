@@ -14,17 +14,22 @@ namespace Deformation_aware_quad_meshing {
 /// Guidance of one face on the reference pose: a unit world direction in the
 /// face plane (defined up to quarter turns) and its weight (0 = no preference).
 struct Guidance_direction {
+  /// Unit world direction in the face plane (zero when there is none).
   Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+  /// Its weight: 0 means no preference.
   double weight = 0.;
 };
 
-/// \name Models of the `GuidanceField` concept: d_i of section 5 in the pose face frame.
+/// \name Models of the `OrientationGuidance` concept: d_i of section 5 in the pose face frame.
 /// @{
 
 /// No orientation preference.
 struct No_guidance {
+  /// No curvature needed.
   static constexpr bool requires_curvature = false;
+  /// No guidance at all: the driver skips it.
   static constexpr bool is_none = true;
+  /// The zero direction.
   Eigen::Vector2d operator()(const Face_pose_data&) const { return Eigen::Vector2d::Zero(); }
 };
 
@@ -36,10 +41,15 @@ struct No_guidance {
 /// near 1 on cylinders of radius well below c L. Scale-free and bounded, so a
 /// threshold (`guidance_salient_threshold`) means the same on every mesh.
 struct Curvature_guidance {
+  /// Reads the shape operator of every pose.
   static constexpr bool requires_curvature = true;
+  /// A real guidance.
   static constexpr bool is_none = false;
+  /// c: a surface flatter than curvature 1 / (c L) has no salient direction.
   double flat_scale = 0.05;
+  /// c = `flat_scale_`.
   explicit Curvature_guidance(double flat_scale_ = 0.05) : flat_scale(flat_scale_) {}
+  /// The minimum-curvature direction of the face, of length its saliency.
   Eigen::Vector2d operator()(const Face_pose_data& d) const {
     const Tangent_tensor a = d.shape_operator.absolute();
     double lmin, lmax;
@@ -54,8 +64,11 @@ struct Curvature_guidance {
 /// the pose-side singular vector of sigma_0 >= sigma_1. Length: its saliency,
 /// the stretch anisotropy (sigma_0 - sigma_1) / (sigma_0 + sigma_1) in [0, 1).
 struct Stretch_guidance {
+  /// No curvature needed.
   static constexpr bool requires_curvature = false;
+  /// A real guidance.
   static constexpr bool is_none = false;
+  /// The principal stretch direction of the face, of length its saliency.
   Eigen::Vector2d operator()(const Face_pose_data& d) const {
     Eigen::JacobiSVD<Eigen::Matrix2d> svd(d.jacobian, Eigen::ComputeFullU);
     const Eigen::Vector2d s = svd.singularValues();
@@ -71,6 +84,7 @@ struct Stretch_guidance {
 /// the angle arg/4 with weight |average|, so conflicting directions attenuate.
 class Rosy_guidance_accumulator {
 public:
+  /// Makes room for `faces` faces.
   void begin(std::size_t faces) { m_sum.assign(faces, {0., 0.}); m_count.assign(faces, 0); }
   /// d_0i in the reference face frame.
   void add(std::size_t f, const Eigen::Vector2d& d) {

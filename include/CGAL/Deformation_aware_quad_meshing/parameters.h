@@ -39,9 +39,12 @@ DAQM_PARAMETER_LIST(DAQM_PARAMETER_TAG)
 /// optional base pack: `number_of_threads(2, CGAL::parameters::verbose(true))`.
 namespace parameters {
 
+/// A pack of named parameters: CGAL's, with a chaining member for every
+/// parameter of the package (the functions below, by the same names) and of CGAL.
 template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
 struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base> {
   using CGAL::Named_function_parameters<T, Tag, Base>::Named_function_parameters;
+#ifndef DOXYGEN_RUNNING  // one chaining member per parameter below and per CGAL parameter, generated
   using self = Named_function_parameters<T, Tag, Base>;
 
 #define DAQM_CHAIN_MEMBER(TAG, NAME)                                                  \
@@ -56,6 +59,7 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
 #include <CGAL/STL_Extension/internal/parameters_interface.h>
 #undef CGAL_add_named_parameter
 #undef DAQM_CHAIN_MEMBER
+#endif
 };
 
 // CGAL's parameters as chain starts too: `vertex_point_map(vpm).number_of_threads(2)`.
@@ -64,9 +68,16 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   Named_function_parameters<K, CGAL::internal_np::X> Z(const K& k) {                  \
     return Named_function_parameters<K, CGAL::internal_np::X>(k);                     \
   }
+#ifndef DOXYGEN_RUNNING  // CGAL's tag list: generated members, documented by CGAL
 #include <CGAL/STL_Extension/internal/parameters_interface.h>
+#endif
 #undef CGAL_add_named_parameter
 
+#ifdef DOXYGEN_RUNNING  // the overload taking a base pack is left out of the manual
+#define DAQM_PARAMETER_FUNCTION(name) \
+  template <typename T>               \
+  Named_function_parameters<T, internal_np::name##_t> name(const T& value);
+#else
 #define DAQM_PARAMETER_FUNCTION(name)                                                                  \
   template <typename T>                                                                                \
   Named_function_parameters<T, internal_np::name##_t> name(const T& value) {                           \
@@ -76,6 +87,7 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   Named_function_parameters<T, internal_np::name##_t, Base> name(const T& value, const Base& base) {  \
     return Named_function_parameters<T, internal_np::name##_t, Base>(value, base);                     \
   }
+#endif
 /// Number of worker threads (TBB); 0 = all cores. Results do not depend on it.
 DAQM_PARAMETER_FUNCTION(number_of_threads)
 /// Rings of neighbours used by jet fitting (default 2).
@@ -94,7 +106,7 @@ DAQM_PARAMETER_FUNCTION(boundary_alignment)
 DAQM_PARAMETER_FUNCTION(pose_metric)
 /// The `ExtremalCombiner` of `quadrangulate_poses()` (default `Approximate_maximum_combiner`).
 DAQM_PARAMETER_FUNCTION(extremal_combiner)
-/// The `GuidanceField` of `quadrangulate_poses()` (default `Curvature_guidance`).
+/// The `OrientationGuidance` of `quadrangulate_poses()` (default `Curvature_guidance`).
 DAQM_PARAMETER_FUNCTION(orientation_guidance)
 /// Faces of the final quad mesh wanted by `quadrangulate_poses()` (default 1000).
 DAQM_PARAMETER_FUNCTION(number_of_output_faces)

@@ -31,10 +31,10 @@ struct Pose_repair_report {
 
   /// One kind of change: its count, its name in reports (JSON keys) and in words.
   struct Change {
-    std::size_t Pose_repair_report::*count;
-    const char* key;
-    const char* one;
-    const char* many;
+    std::size_t Pose_repair_report::*count;  ///< the member counting it
+    const char* key;                         ///< its JSON key
+    const char* one;                         ///< in words, for a count of one
+    const char* many;                        ///< in words, for any other count
   };
   /// The changes, in the order the repair makes them: what `summary()` and
   /// the program's JSON list (one table, so that the two cannot disagree).
@@ -50,6 +50,7 @@ struct Pose_repair_report {
          "unreferenced vertices removed"}}};
     return table;
   }
+  /// Whether the repair changed anything.
   bool changed() const {
     return std::any_of(changes().begin(), changes().end(), [&](const Change& c) { return this->*c.count > 0; });
   }

@@ -43,20 +43,29 @@ std::size_t first_non_finite(const std::vector<Point>& points) {
 template <typename Point = CGAL::Epick::Point_3>
 class Pose_set {
 public:
+  /// The point type of the poses.
   using Point_3 = Point;
+  /// The reference mesh's type.
   using Mesh = CGAL::Surface_mesh<Point>;
+  /// Its vertex type, the key of every pose's point map.
   using vertex_descriptor = typename Mesh::Vertex_index;
 
   /// Vertex point map of one pose (lvalue property map on the reference mesh).
   struct Pose_point_map {
+    /// @{
+    /// The property map's types.
     using key_type = vertex_descriptor;
     using value_type = Point;
     using reference = const Point&;
     using category = boost::readable_property_map_tag;
+    /// @}
+    /// The pose's positions, indexed like the reference's vertices.
     const std::vector<Point>* points = nullptr;
+    /// The position of `v` in the pose.
     friend reference get(const Pose_point_map& m, key_type v) { return (*m.points)[std::size_t(v)]; }
   };
 
+  /// An empty set (no reference, no pose).
   Pose_set() = default;
   /// Takes the reference mesh; its own points are pose 0.
   explicit Pose_set(Mesh reference, std::string reference_name = "pose 0")
@@ -78,12 +87,17 @@ public:
     m_names.push_back(std::move(name));
   }
 
+  /// The reference mesh (pose 0's connectivity and points).
   const Mesh& reference_mesh() const { return m_mesh; }
   /// Mutable for adding property maps; changing its connectivity or points invalidates the set.
   Mesh& reference_mesh() { return m_mesh; }
+  /// Poses, the reference included.
   std::size_t number_of_poses() const { return m_positions.size(); }
+  /// Name of pose `i` (its file, when read from files), for messages.
   const std::string& pose_name(std::size_t i) const { return m_names[i]; }
+  /// Positions of pose `i`, indexed like the reference's vertices.
   const std::vector<Point>& positions(std::size_t i) const { return m_positions[i]; }
+  /// Vertex point map of pose `i` on the reference mesh.
   Pose_point_map pose_point_map(std::size_t i) const { return Pose_point_map{&m_positions[i]}; }
 
   /// PoseRange: calls f(vertex_point_map) for pose i.
@@ -348,6 +362,12 @@ Pose_set<Point> assemble_pose_set(Polygon_soup<Point> ref, std::vector<std::vect
 /// Every pose must still have the (unrepaired) face list of pose 0's file.
 /// Faces of zero area on three distinct vertices are kept: the pipeline
 /// takes their metric from their neighbours.
+///
+/// \tparam Point the point type of the pose set
+/// \param pose_arguments pose files (OBJ, OFF, PLY), folders of them (sorted by name) or `.txt` lists of them
+/// \param threads worker threads for the later poses (0: all cores; the result does not depend on it)
+/// \param repair if not null, repair the reference and write what changed there
+/// \return the poses, pose 0 first
 template <typename Point = CGAL::Epick::Point_3>
 Pose_set<Point> read_pose_set(const std::vector<std::string>& pose_arguments, int threads = 0,
                               Pose_repair_report* repair = nullptr) {
@@ -387,9 +407,14 @@ Pose_set<Point> read_pose_set(const std::vector<std::string>& pose_arguments, in
 template <typename Point = CGAL::Epick::Point_3>
 class Pose_file_sequence {
 public:
+  /// The reference mesh's type.
   using Mesh = CGAL::Surface_mesh<Point>;
+  /// Vertex point map of one pose on the reference mesh.
   using Pose_point_map = typename Pose_set<Point>::Pose_point_map;
 
+  /// Reads and validates the reference (pose 0); `pose_arguments` as `read_pose_set()` takes them (files, a folder,
+  /// a .txt list). With `repair`, the reference is repaired and the report written there. Throws `Input_error`
+  /// naming the file and line of the first fault.
   explicit Pose_file_sequence(const std::vector<std::string>& pose_arguments, Pose_repair_report* repair = nullptr)
       : m_files(expand_pose_arguments(pose_arguments)),
         m_reference_soup(internal::read_soup<Point>(m_files[0], internal::pose_label(0), repair != nullptr)) {
@@ -405,12 +430,17 @@ public:
     m_reference = Pose_set<Point>(internal::reference_mesh_from_soup(internal::repaired_soup(m_reference_soup, *m_repair), where), m_files[0]);
   }
 
+  /// Poses, the reference included.
   std::size_t number_of_poses() const { return m_files.size(); }
+  /// File of pose `i`.
   const std::string& pose_name(std::size_t i) const { return m_files[i]; }
+  /// The reference mesh.
   const Mesh& reference_mesh() const { return m_reference.reference_mesh(); }
+  /// Mutable for adding property maps; changing its connectivity or points invalidates the sequence.
   Mesh& reference_mesh() { return m_reference.reference_mesh(); }
 
   template <typename F>
+  /// PoseRange: reads pose `i` from its file (validated against the reference) and calls `f(vertex_point_map)`.
   void visit_pose(std::size_t i, F&& f) const {
     if (i == 0) return f(m_reference.pose_point_map(0));
     m_buffer = internal::read_pose_positions(m_files[i], m_reference_soup, m_files[0], internal::pose_label(i), m_repair.has_value());

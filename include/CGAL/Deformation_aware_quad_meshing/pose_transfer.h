@@ -22,22 +22,33 @@ namespace Deformation_aware_quad_meshing {
 template <typename TriangleMesh, typename VertexPointMap = typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>
 class Reference_locator {
 public:
+  /// The reference's point type.
   using Point_3 = typename boost::property_traits<VertexPointMap>::value_type;
+  /// Its kernel.
   using Kernel = typename CGAL::Kernel_traits<Point_3>::Kernel;
+  /// The AABB tree's primitive: a face of the reference.
   using Primitive = CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VertexPointMap>;
+  /// The AABB tree over the reference's faces.
   using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+  /// A face and barycentric coordinates in it.
   using Face_location = CGAL::Polygon_mesh_processing::Face_location<TriangleMesh, typename Kernel::FT>;
 
+  /// The tree over `mesh` with its own points; `mesh` must outlive the locator.
   explicit Reference_locator(const TriangleMesh& mesh) : Reference_locator(mesh, get(CGAL::vertex_point, mesh)) {}
+  /// The tree over `mesh` with the points of `vpm`; both must outlive the locator.
   Reference_locator(const TriangleMesh& mesh, VertexPointMap vpm) : m_mesh(mesh), m_vpm(vpm) {
     CGAL::Polygon_mesh_processing::build_AABB_tree(mesh, m_tree, CGAL::parameters::vertex_point_map(vpm));
     m_tree.accelerate_distance_queries();
   }
+  /// The point of the reference nearest to `p`.
   Point_3 closest_point(const Point_3& p) const { return m_tree.closest_point(p); }
+  /// The face and barycentric coordinates of the point of the reference nearest to `p`.
   Face_location locate(const Point_3& p) const {
     return CGAL::Polygon_mesh_processing::locate_with_AABB_tree(p, m_tree, m_mesh, CGAL::parameters::vertex_point_map(m_vpm));
   }
+  /// The reference mesh.
   const TriangleMesh& mesh() const { return m_mesh; }
+  /// Its vertex point map.
   VertexPointMap point_map() const { return m_vpm; }
 
 private:
@@ -53,7 +64,9 @@ private:
 /// barycentric combination of that pose's vertices.
 template <typename TriangleMesh>
 struct Quad_embedding {
+  /// A reference face and barycentric coordinates in it.
   using Face_location = CGAL::Polygon_mesh_processing::Face_location<TriangleMesh, double>;
+  /// Per quad vertex (by the quad mesh's vertex index), where it lies on the reference.
   std::vector<Face_location> locations;
   /// Largest distance from a quad vertex to the reference pose before locating
   /// it (0 up to rounding for meshes made by this package).
@@ -64,6 +77,12 @@ struct Quad_embedding {
 /// \ingroup PkgDAQMRef
 /// Locates every vertex of `quad_mesh` by closest point with an existing
 /// `Reference_locator` (one AABB tree for several queries or meshes).
+///
+/// \tparam PolygonMesh a model of `FaceListGraph` with a vertex point map
+/// \tparam TriangleMesh, VertexPointMap those of the locator
+/// \param quad_mesh the mesh to locate
+/// \param locator the reference's AABB tree
+/// \return the location of every vertex of `quad_mesh`, and the largest distance moved
 template <typename PolygonMesh, typename TriangleMesh, typename VertexPointMap>
 Quad_embedding<TriangleMesh> embed_with_locator(const PolygonMesh& quad_mesh,
                                                 const Reference_locator<TriangleMesh, VertexPointMap>& locator) {
@@ -90,7 +109,14 @@ Quad_embedding<TriangleMesh> embed_with_locator(const PolygonMesh& quad_mesh,
 
 /// \ingroup PkgDAQMRef
 /// Locates every vertex of `quad_mesh` on `reference_mesh` by closest point.
-/// Named parameters: `vertex_point_map` of the reference mesh.
+///
+/// \tparam PolygonMesh a model of `FaceListGraph` with a vertex point map
+/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
+/// \tparam NamedParameters a sequence of named parameters
+/// \param quad_mesh the mesh to locate
+/// \param reference_mesh the reference mesh (pose 0)
+/// \param np optional: `vertex_point_map`, the reference's points (default its own)
+/// \return as `embed_with_locator()`
 template <typename PolygonMesh, typename TriangleMesh, typename NamedParameters = CGAL::parameters::Default_named_parameters>
 Quad_embedding<TriangleMesh> embed_on_reference(const PolygonMesh& quad_mesh, const TriangleMesh& reference_mesh,
                                                 const NamedParameters& np = CGAL::parameters::default_values()) {
@@ -102,6 +128,17 @@ Quad_embedding<TriangleMesh> embed_on_reference(const PolygonMesh& quad_mesh, co
 /// Moves the vertices of `quad_mesh` (through `quad_point_map`) to their
 /// embedded positions in the pose given by `pose_point_map` on the reference
 /// mesh: the same connectivity in every pose.
+///
+/// \tparam TriangleMesh a model of `FaceGraph` whose faces are triangles
+/// \tparam PosePointMap a readable vertex point map on `TriangleMesh`
+/// \tparam PolygonMesh a model of `FaceListGraph`
+/// \tparam QuadPointMap a writable vertex point map on `PolygonMesh`
+/// \param embedding where every vertex of `quad_mesh` lies on the reference
+/// \param reference_mesh the reference mesh
+/// \param pose_point_map the points of the pose
+/// \param quad_mesh the quad mesh
+/// \param quad_point_map receives the quad mesh's points in the pose
+/// \pre `embedding` was made for `quad_mesh`: one location per vertex (else `std::invalid_argument`)
 template <typename TriangleMesh, typename PosePointMap, typename PolygonMesh, typename QuadPointMap>
 void deform_to_pose(const Quad_embedding<TriangleMesh>& embedding, const TriangleMesh& reference_mesh,
                     PosePointMap pose_point_map, const PolygonMesh& quad_mesh, QuadPointMap quad_point_map) {
@@ -134,16 +171,21 @@ void deform_to_pose(const Quad_embedding<TriangleMesh>& embedding, const Triangl
 template <typename TriangleMesh, typename PoseRange, typename PolygonMesh>
 class Transferred_poses {
 public:
+  /// The quad mesh's point type.
   using Point = typename boost::property_traits<typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::const_type>::value_type;
 
+  /// The quad mesh `quad_mesh` embedded on `reference_mesh` by `embedding`, in the poses of `poses`; all must
+  /// outlive this object.
   Transferred_poses(const Quad_embedding<TriangleMesh>& embedding, const TriangleMesh& reference_mesh, const PoseRange& poses,
                     const PolygonMesh& quad_mesh)
       : m_embedding(embedding), m_reference(reference_mesh), m_poses(poses), m_quad(quad_mesh),
         m_vim(CGAL::get_initialized_vertex_index_map(quad_mesh)) {}
 
+  /// As many as `poses` has.
   std::size_t number_of_poses() const { return m_poses.number_of_poses(); }
 
   template <typename F>
+  /// PoseRange: deforms the quad mesh into pose `i` and calls `f(vertex_point_map)` on the quad mesh.
   void visit_pose(std::size_t i, F&& f) const {
     m_points.assign(num_vertices(m_quad), Point());
     const auto map = boost::make_iterator_property_map(m_points.begin(), m_vim);

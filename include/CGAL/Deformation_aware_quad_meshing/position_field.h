@@ -12,7 +12,7 @@ namespace Deformation_aware_quad_meshing {
 /// What `compute_position_field()` did.
 struct Position_field_report {
   double lattice_scale = 0.;  ///< h: lattice edge length in the metric
-  std::size_t levels = 0;
+  std::size_t levels = 0;     ///< levels of the multiresolution hierarchy
   /// Faces of the reference mesh around which the integer lattice offsets do
   /// not sum to zero (Instant Meshes' position singularities).
   std::vector<std::size_t> singular_faces;
@@ -244,9 +244,34 @@ Position_field_report with_position_singularities(Position_field_report report, 
 /// as the cross field. Writes the world lattice point of every vertex to
 /// `vertex_position_map`.
 ///
-/// Named parameters: `vertex_point_map`, `number_of_iterations` (per level, 20),
-/// `number_of_threads`. `number_of_faces` is the lattice cell count (the quad
-/// count before any subdivision).
+/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
+/// \tparam FaceMetricMap a readable property map, face -> `Eigen::Matrix3d` (a world tangent tensor)
+/// \tparam FaceGuidanceMap a readable property map, face -> `Guidance_direction`
+/// \tparam VertexCrossMap a readable property map, vertex -> `Eigen::Vector3d`
+/// \tparam VertexPositionMap a writable property map, vertex -> `Eigen::Vector3d`
+/// \tparam NamedParameters a sequence of named parameters
+///
+/// \param mesh the reference mesh (pose 0)
+/// \param face_metric_map the metric g of every face, as `compute_deformation_metric()` writes it
+/// \param face_guidance_map the guidance of every face, as `compute_deformation_metric()` writes it
+/// \param vertex_cross_map the cross field, as `compute_cross_field()` writes it
+/// \param vertex_position_map receives the lattice point of every vertex (world coordinates)
+/// \param number_of_faces the lattice cells wanted over the mesh
+/// \param np optional named parameters among those below (the same as `compute_cross_field()`'s)
+///
+/// \return the lattice scale h, the hierarchy's depth and the position-singular faces
+///
+/// \pre `number_of_faces > 0` (else `std::invalid_argument`)
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map} pose 0's points; default the mesh's points \cgalParamNEnd
+///   \cgalParamNBegin{number_of_iterations} smoothing sweeps per hierarchy level, default 20 \cgalParamNEnd
+///   \cgalParamNBegin{guidance_weight} weight of the guidance against smoothness, default 1 \cgalParamNEnd
+///   \cgalParamNBegin{boundary_alignment} align to boundary edges, default `true` \cgalParamNEnd
+///   \cgalParamNBegin{crease_angle} dihedral angle in degrees above which an edge is a crease the field follows, default 0 (none) \cgalParamNEnd
+///   \cgalParamNBegin{random_seed} seed of the initial field, default 0 \cgalParamNEnd
+///   \cgalParamNBegin{number_of_threads} worker threads, 0 = all cores (the result does not depend on it) \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <typename TriangleMesh, typename FaceMetricMap, typename FaceGuidanceMap, typename VertexCrossMap,
           typename VertexPositionMap, typename NamedParameters = CGAL::parameters::Default_named_parameters>
 Position_field_report compute_position_field(const TriangleMesh& mesh, FaceMetricMap face_metric_map,
@@ -271,7 +296,17 @@ Position_field_report compute_position_field(const TriangleMesh& mesh, FaceMetri
 /// \ingroup PkgDAQMRef
 /// Both fields at once on one hierarchy: `compute_cross_field()` then
 /// `compute_position_field()` without building the hierarchy twice.
-/// `number_of_faces` is the lattice cell count. Same named parameters.
+///
+/// \tparam TriangleMesh, FaceMetricMap, FaceGuidanceMap, VertexCrossMap, VertexPositionMap, NamedParameters as for
+///   `compute_position_field()`, but `VertexCrossMap` is writable
+///
+/// \param mesh, face_metric_map, face_guidance_map, number_of_faces, np as for `compute_position_field()`
+/// \param vertex_cross_map receives the cross field
+/// \param vertex_position_map receives the lattice point of every vertex
+///
+/// \return the reports of `compute_cross_field()` and `compute_position_field()`
+///
+/// \pre `number_of_faces > 0` (else `std::invalid_argument`)
 template <typename TriangleMesh, typename FaceMetricMap, typename FaceGuidanceMap, typename VertexCrossMap,
           typename VertexPositionMap, typename NamedParameters = CGAL::parameters::Default_named_parameters>
 std::pair<Cross_field_report, Position_field_report>

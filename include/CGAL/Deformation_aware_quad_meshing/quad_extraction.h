@@ -22,8 +22,11 @@ namespace Deformation_aware_quad_meshing {
 /// \ingroup PkgDAQMRef
 /// What the extraction produced.
 struct Extraction_report {
-  std::size_t vertices = 0, quads = 0, triangles = 0, other_faces = 0;
-  std::size_t collapsed_edges = 0;
+  std::size_t vertices = 0;         ///< vertices of the extracted mesh
+  std::size_t quads = 0;            ///< its quads
+  std::size_t triangles = 0;        ///< its triangles (before any mending)
+  std::size_t other_faces = 0;      ///< its faces of other degrees
+  std::size_t collapsed_edges = 0;  ///< zero-offset edges of the reference collapsed into lattice vertices
   /// Collapses refused because they would change the topology (link
   /// condition): the two lattice vertices stay apart, the mesh stays valid.
   std::size_t refused_collapses = 0;

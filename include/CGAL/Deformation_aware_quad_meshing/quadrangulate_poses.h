@@ -23,19 +23,23 @@ namespace Deformation_aware_quad_meshing {
 /// \ingroup PkgDAQMRef
 /// What `quadrangulate_poses()` did, stage by stage.
 struct Quadrangulation_report {
-  Deformation_metric_report metric;
-  Cross_field_report cross_field;
-  Position_field_report position_field;
-  Integer_parametrization_report integer_parametrization;
-  Extraction_report extraction;
-  Quad_cleanup_report cleanup;
+  Deformation_metric_report metric;                        ///< the metric stage
+  Cross_field_report cross_field;                          ///< the cross field
+  Position_field_report position_field;                    ///< the position field of the mesh kept
+  Integer_parametrization_report integer_parametrization;  ///< its integer offsets
+  Extraction_report extraction;                            ///< its extraction
+  Quad_cleanup_report cleanup;                             ///< and its clean-up
   int refinement_levels = 0;      ///< bisection passes over the reference before the fields (edges to one cell)
   std::size_t field_vertices = 0; ///< vertices the fields were solved on
   std::vector<std::size_t> attempt_faces;  ///< per position-field solve to hit the face count, the count it gave, in order
   std::vector<double> attempt_scales;      ///< the lattice scale h of each of them
+  /// Position-field solves made to hit the face count.
   int sizing_attempts() const { return int(attempt_faces.size()); }
-  std::size_t target_faces = 0, faces = 0;
-  double seconds_metric = 0., seconds_fields = 0., seconds_extraction = 0.;
+  std::size_t target_faces = 0;  ///< the `number_of_output_faces` asked for
+  std::size_t faces = 0;         ///< faces of the quad mesh made
+  double seconds_metric = 0.;      ///< wall time of the metric stage
+  double seconds_fields = 0.;      ///< of the cross and position fields (every attempt)
+  double seconds_extraction = 0.;  ///< of the integer step, the extraction and the clean-up (every attempt)
 };
 
 /// \ingroup PkgDAQMRef
@@ -43,7 +47,7 @@ struct Quadrangulation_report {
 /// mesh was extracted from (with `store_fields(true)`): what `daqm fields` shows.
 struct Quadrangulation_fields {
   std::vector<Eigen::Vector3d> points;                  ///< refined reference on pose 0
-  std::vector<std::array<std::uint32_t, 3>> triangles;
+  std::vector<std::array<std::uint32_t, 3>> triangles;  ///< its triangles (indices into `points`)
   std::vector<std::uint32_t> parent;                    ///< input face of every refined triangle
   std::vector<Eigen::Vector3d> cross;                   ///< per vertex: one g-unit member of the (combed) cross
   std::vector<Eigen::Vector3d> lattice_point;           ///< per vertex: lattice point, re-solved with the integer offsets
@@ -52,10 +56,11 @@ struct Quadrangulation_fields {
 };
 
 /// \ingroup PkgDAQMRef
+/// What `quadrangulate_poses()` returns besides the quad mesh.
 template <typename TriangleMesh>
 struct Quadrangulation {
-  Quad_embedding<TriangleMesh> embedding;
-  Quadrangulation_report report;
+  Quad_embedding<TriangleMesh> embedding;  ///< where the quad mesh lies on the reference: what transfers it to every pose
+  Quadrangulation_report report;           ///< what every stage did
   Quadrangulation_fields fields;  ///< empty unless `store_fields(true)`
 };
 
@@ -100,13 +105,46 @@ Quad_embedding<TriangleMesh> embed_on_sheets(
 /// quad mesh, one quad per lattice cell (section 6). Writes the quad mesh on pose 0 into `quad_mesh` and
 /// returns its embedding (use `deform_to_pose()` for the other poses).
 ///
-/// Named parameters: `pose_metric` (`Euclidean_metric()`), `extremal_combiner`
-/// (`Approximate_maximum_combiner()`), `orientation_guidance`
-/// (`Curvature_guidance()`), `number_of_output_faces` (1000; quads,
-/// matched within `face_count_tolerance`, else the nearest of 16 attempts), `quad_dominant` (false: leftover triangles
-/// are mended into quads; true keeps them), `random_seed`, `guidance_salient_threshold`,
-/// `face_count_tolerance` (0.02), `crease_angle` (0: none), `number_of_iterations`, `guidance_weight`, `boundary_alignment`,
-/// `number_of_threads`, `progress_callback`, `vertex_point_map` (pose 0), `store_fields` (false).
+/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
+/// \tparam PoseRange a model of `PoseRange` on `TriangleMesh`
+/// \tparam PolygonMesh a model of `MutableFaceGraph`
+/// \tparam NamedParameters a sequence of named parameters
+///
+/// \param reference_mesh the reference mesh (pose 0)
+/// \param poses the poses, pose 0 first
+/// \param quad_mesh receives the quad mesh on pose 0
+/// \param np optional named parameters among those below
+///
+/// \return the quad mesh's embedding on `reference_mesh`, the report of every stage and, with `store_fields(true)`,
+///   the fields
+///
+/// \pre `poses.number_of_poses() >= 1`, every pose has the reference's vertices; `quad_mesh` is empty and
+///   `number_of_output_faces >= 1` (else `std::invalid_argument`); the reference has a positive area in the metric (else `Input_error`)
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{pose_metric} the `PoseMetric`, default `Euclidean_metric()` \cgalParamNEnd
+///   \cgalParamNBegin{extremal_combiner} the `ExtremalCombiner`, default `Approximate_maximum_combiner()` \cgalParamNEnd
+///   \cgalParamNBegin{orientation_guidance} the `OrientationGuidance`, default `Curvature_guidance()` \cgalParamNEnd
+///   \cgalParamNBegin{number_of_output_faces} quads wanted, default 1000 \cgalParamNEnd
+///   \cgalParamNBegin{face_count_tolerance} relative error of the face count at which the lattice scale is kept,
+///     default 0.02 (else the nearest of 16 attempts) \cgalParamNEnd
+///   \cgalParamNBegin{quad_dominant} keep the triangles the extraction leaves, default `false` (mended into quads) \cgalParamNEnd
+///   \cgalParamNBegin{quad_cleanup} valence-lowering clean-up of the quads, default `true` \cgalParamNEnd
+///   \cgalParamNBegin{relaxation_iterations} tangential relaxation steps after the clean-up, default 10 \cgalParamNEnd
+///   \cgalParamNBegin{crease_angle} dihedral angle in degrees above which an edge is a crease the quads keep,
+///     default 0 (none) \cgalParamNEnd
+///   \cgalParamNBegin{guidance_salient_threshold} as for `compute_deformation_metric()`, default 0.5 \cgalParamNEnd
+///   \cgalParamNBegin{jet_fitting_rings} as for `compute_deformation_metric()`, default 2 \cgalParamNEnd
+///   \cgalParamNBegin{pullback_cache_bytes} as for `compute_deformation_metric()`, default 256 MiB \cgalParamNEnd
+///   \cgalParamNBegin{number_of_iterations} as for `compute_cross_field()`, default 20 \cgalParamNEnd
+///   \cgalParamNBegin{guidance_weight} as for `compute_cross_field()`, default 1 \cgalParamNEnd
+///   \cgalParamNBegin{boundary_alignment} as for `compute_cross_field()`, default `true` \cgalParamNEnd
+///   \cgalParamNBegin{random_seed} as for `compute_cross_field()`, default 0 \cgalParamNEnd
+///   \cgalParamNBegin{number_of_threads} worker threads, 0 = all cores (the result does not depend on it) \cgalParamNEnd
+///   \cgalParamNBegin{progress_callback} called with a stage name and its fraction done \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map} pose 0's points; default the reference mesh's points \cgalParamNEnd
+///   \cgalParamNBegin{store_fields} keep the refined reference and its fields in the result, default `false` \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <typename TriangleMesh, typename PoseRange, typename PolygonMesh,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
 Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_mesh, const PoseRange& poses,
@@ -124,6 +162,8 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   const bool cleanup = internal::choose(np, internal_np::quad_cleanup_t{}, true);
   const int relaxation = internal::choose(np, internal_np::relaxation_iterations_t{}, 10);
   if (!(target >= 1.)) throw std::invalid_argument("quadrangulate_poses: number_of_output_faces must be at least 1");
+  // Its vertex indices name the embedding's entries: another mesh's vertices would get none.
+  if (!CGAL::is_empty(quad_mesh)) throw std::invalid_argument("quadrangulate_poses: quad_mesh must be empty");
   internal::Cross_field_options field_options(np);
   field_options.lattice_cells = target;
   auto note = [&](const char* stage) { if (progress) progress(stage, 1.); };

@@ -19,16 +19,17 @@ namespace Deformation_aware_quad_meshing {
 /// A singularity of the cross field: a face of the reference mesh and its
 /// index in quarter turns (+1 = +1/4, -1 = -1/4, 2 = 1/2).
 struct Cross_field_singularity {
-  std::size_t face;
-  int quarter_index;
+  std::size_t face;   ///< the face of the reference mesh
+  int quarter_index;  ///< its index in quarter turns
 };
 
 /// What `compute_cross_field()` did.
 struct Cross_field_report {
-  std::size_t levels = 0;
+  std::size_t levels = 0;                     ///< levels of the multiresolution hierarchy
   std::vector<std::size_t> level_sizes;       ///< vertices per level, finest first
-  std::vector<double> energy_before, energy_after;  ///< smoothness energy per level, finest first
-  std::vector<Cross_field_singularity> singularities;
+  std::vector<double> energy_before;          ///< smoothness energy per level before its sweeps, finest first
+  std::vector<double> energy_after;           ///< and after them
+  std::vector<Cross_field_singularity> singularities;  ///< every singular face of the finest level
   int index_sum_quarters = 0;  ///< sum of quarter indices (4 x Euler characteristic on closed meshes)
 };
 
@@ -422,9 +423,31 @@ Cross_field_report solve_cross_field(const Field_problem<TriangleMesh>& p, const
 /// Writes one g-unit world vector per vertex to `vertex_cross_map`; the other
 /// members are its g-quarter-turns.
 ///
-/// Named parameters: `vertex_point_map`, `number_of_iterations` (per level, 20),
-/// `guidance_weight` (1), `boundary_alignment` (true), `random_seed` (0),
-/// `number_of_threads` (0 = all; results do not depend on it).
+/// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
+/// \tparam FaceMetricMap a readable property map, face -> `Eigen::Matrix3d` (a world tangent tensor)
+/// \tparam FaceGuidanceMap a readable property map, face -> `Guidance_direction`
+/// \tparam VertexCrossMap a writable property map, vertex -> `Eigen::Vector3d`
+/// \tparam NamedParameters a sequence of named parameters
+///
+/// \param mesh the reference mesh (pose 0)
+/// \param face_metric_map the metric g of every face, as `compute_deformation_metric()` writes it
+/// \param face_guidance_map the guidance of every face, as `compute_deformation_metric()` writes it
+/// \param vertex_cross_map receives one g-unit member of the cross of every vertex
+/// \param np optional named parameters among those below
+///
+/// \return the hierarchy's sizes, the smoothness energies and the singularities
+///
+/// \pre `face_metric_map` is positive definite on the tangent plane of every non-degenerate face
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map} pose 0's points; default the mesh's points \cgalParamNEnd
+///   \cgalParamNBegin{number_of_iterations} smoothing sweeps per hierarchy level, default 20 \cgalParamNEnd
+///   \cgalParamNBegin{guidance_weight} weight of the guidance against smoothness, default 1 \cgalParamNEnd
+///   \cgalParamNBegin{boundary_alignment} align to boundary edges, default `true` \cgalParamNEnd
+///   \cgalParamNBegin{crease_angle} dihedral angle in degrees above which an edge is a crease the field follows, default 0 (none) \cgalParamNEnd
+///   \cgalParamNBegin{random_seed} seed of the initial field, default 0 \cgalParamNEnd
+///   \cgalParamNBegin{number_of_threads} worker threads, 0 = all cores (the result does not depend on it) \cgalParamNEnd
+/// \cgalNamedParamsEnd
 template <typename TriangleMesh, typename FaceMetricMap, typename FaceGuidanceMap, typename VertexCrossMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
 Cross_field_report compute_cross_field(const TriangleMesh& mesh, FaceMetricMap face_metric_map,

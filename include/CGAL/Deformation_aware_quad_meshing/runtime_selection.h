@@ -46,7 +46,10 @@ struct Any_pose_metric
     static const std::vector<std::string> n = {"euclidean", "uniform", "shape", "shape-squared"};
     return n;
   }
+  /// Whether the chosen metric reads the shape operator.
   bool requires_curvature = false;
+  /// The metric called `name`; `uniform_scale` is the s of "uniform", `regularization` the eps of "shape" and
+  /// "shape-squared". Throws `std::invalid_argument` naming the choices for any other name.
   Any_pose_metric(const std::string& name, double uniform_scale = 1., double regularization = 1.) {
     if (name == "euclidean") v = Euclidean_metric();
     else if (name == "uniform") v = Uniform_metric(uniform_scale);
@@ -55,17 +58,20 @@ struct Any_pose_metric
     else internal::unknown_choice("metric", name, names());
     requires_curvature = visit([](const auto& m) { return m.requires_curvature; });
   }
+  /// The chosen metric's g_i.
   Tangent_tensor operator()(const Face_pose_data& d) const { return visit([&](const auto& m) { return m(d); }); }
 };
 
-/// `GuidanceField` selected by name: curvature, stretch, none.
+/// `OrientationGuidance` selected by name: curvature, stretch, none.
 struct Any_guidance : internal::Variant_holder<std::variant<No_guidance, Curvature_guidance, Stretch_guidance>> {
   /// Every name the constructor takes.
   static const std::vector<std::string>& names() {
     static const std::vector<std::string> n = {"curvature", "stretch", "none"};
     return n;
   }
+  /// Whether the chosen guidance reads the shape operator.
   bool requires_curvature = false;
+  /// The guidance called `name`; throws `std::invalid_argument` naming the choices for any other name.
   explicit Any_guidance(const std::string& name) {
     if (name == "none") v = No_guidance();
     else if (name == "curvature") v = Curvature_guidance();
@@ -73,6 +79,7 @@ struct Any_guidance : internal::Variant_holder<std::variant<No_guidance, Curvatu
     else internal::unknown_choice("guidance", name, names());
     requires_curvature = visit([](const auto& g) { return g.requires_curvature; });
   }
+  /// The chosen guidance's d_i.
   Eigen::Vector2d operator()(const Face_pose_data& d) const { return visit([&](const auto& g) { return g(d); }); }
 };
 
@@ -85,6 +92,8 @@ struct Any_combiner
     static const std::vector<std::string> n = {"reference", "average", "max", "exact-max", "min", "blend"};
     return n;
   }
+  /// The combiner called `name`: `conservative` for "max", `blend` the weight of the maximum for "blend",
+  /// `max_passes` for the exact extrema. Throws `std::invalid_argument` naming the choices for any other name.
   explicit Any_combiner(const std::string& name, bool conservative = false, double blend = 0.5, unsigned max_passes = 8) {
     if (name == "reference") v = Reference_combiner();
     else if (name == "average") v = Average_combiner();
@@ -94,11 +103,17 @@ struct Any_combiner
     else if (name == "blend") v = Blend_combiner(blend, max_passes);
     else internal::unknown_choice("combiner", name, names());
   }
+  /// `ExtremalCombiner::begin()` of the chosen combiner.
   void begin(std::size_t faces) { visit([&](auto& c) { c.begin(faces); }); }
+  /// `ExtremalCombiner::uses_pose()` of the chosen combiner.
   bool uses_pose(std::size_t pose, unsigned pass) const { return visit([&](const auto& c) { return c.uses_pose(pose, pass); }); }
+  /// `ExtremalCombiner::begin_pass()` of the chosen combiner.
   void begin_pass(unsigned pass) { visit([&](auto& c) { c.begin_pass(pass); }); }
+  /// `ExtremalCombiner::add()` of the chosen combiner.
   void add(std::size_t f, std::size_t pose, const Tangent_tensor& g) { visit([&](auto& c) { c.add(f, pose, g); }); }
+  /// `ExtremalCombiner::end_pass()` of the chosen combiner.
   bool end_pass() { return visit([](auto& c) { return c.end_pass(); }); }
+  /// `ExtremalCombiner::result()` of the chosen combiner.
   Tangent_tensor result(std::size_t f) const { return visit([&](const auto& c) { return c.result(f); }); }
 };
 

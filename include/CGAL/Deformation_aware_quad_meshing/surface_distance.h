@@ -22,7 +22,7 @@ namespace Deformation_aware_quad_meshing {
 struct Surface_distance {
   double hausdorff = 0.;  ///< max(a_to_b, b_to_a)
   double a_to_b = 0.;     ///< one-sided Hausdorff distance from A to B
-  double b_to_a = 0.;
+  double b_to_a = 0.;     ///< one-sided Hausdorff distance from B to A
   double mean = 0.;       ///< mean of the two one-sided mean distances
   double error_bound = 0.;  ///< absolute error bound of the three Hausdorff distances
 };
@@ -37,8 +37,8 @@ struct Surface_distance {
 /// each mesh (centroids of a regular subdivision of every triangle), each
 /// measured to the other mesh through an AABB tree; deterministic.
 struct Surface_distance_options {
-  double error_bound = 1e-4;
-  std::size_t samples = 20000;
+  double error_bound = 1e-4;    ///< absolute error bound of the Hausdorff distances
+  std::size_t samples = 20000;  ///< points sampled per mesh for the mean distances
 };
 
 namespace internal {
@@ -114,6 +114,14 @@ double mean_distance(const TriangleMesh& from, VertexPointMap vpm, const Tree& t
 /// `b_vertex_distances`, also the distance of every vertex of `b` (by its
 /// vertex index) to `a`. Sequential: it is called once per pose, and poses
 /// run in parallel.
+///
+/// \tparam TriangleMeshA, TriangleMeshB models of `FaceListGraph` whose faces are triangles
+/// \tparam VertexPointMapA, VertexPointMapB readable vertex point maps on them
+/// \param a, b the two meshes
+/// \param vpm_a, vpm_b their points
+/// \param o the error bound and the samples
+/// \param b_vertex_distances if not null, receives the distance of every vertex of `b` to `a`
+/// \return the one-sided and two-sided Hausdorff distances, the mean distance and the error bound
 template <typename TriangleMeshA, typename VertexPointMapA, typename TriangleMeshB, typename VertexPointMapB>
 Surface_distance surface_distance(const TriangleMeshA& a, VertexPointMapA vpm_a, const TriangleMeshB& b,
                                   VertexPointMapB vpm_b, const Surface_distance_options& o = {},
@@ -140,6 +148,10 @@ Surface_distance surface_distance(const TriangleMeshA& a, VertexPointMapA vpm_a,
 
 /// \ingroup PkgDAQMRef
 /// `surface_distance()` for meshes with their own points.
+/// \tparam TriangleMeshA, TriangleMeshB models of `FaceListGraph` whose faces are triangles
+/// \param a, b the two meshes
+/// \param o the error bound and the samples
+/// \return as the overload with point maps
 template <typename TriangleMeshA, typename TriangleMeshB>
 Surface_distance surface_distance(const TriangleMeshA& a, const TriangleMeshB& b, const Surface_distance_options& o = {}) {
   return surface_distance(a, get(CGAL::vertex_point, a), b, get(CGAL::vertex_point, b), o);
@@ -150,6 +162,11 @@ Surface_distance surface_distance(const TriangleMeshA& a, const TriangleMeshB& b
 /// index map): quads split along their shorter diagonal, larger faces fanned
 /// from their first vertex. A triangle that would make the result
 /// non-manifold gets its own copies of its vertices: distances are unchanged.
+/// \tparam PolygonMesh a model of `FaceListGraph`
+/// \tparam Point a point type with `x()`, `y()`, `z()`
+/// \param mesh the polygon mesh
+/// \param points its points, by vertex index
+/// \return the triangle mesh, as a `CGAL::Surface_mesh` of exact-predicates points
 template <typename PolygonMesh, typename Point>
 internal::Distance_mesh triangulate_along_shorter_diagonals(const PolygonMesh& mesh, const std::vector<Point>& points) {
   using Mesh = internal::Distance_mesh;
