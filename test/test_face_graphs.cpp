@@ -1,7 +1,8 @@
 // The pipeline on FaceGraphs other than Surface_mesh: CGAL::Polyhedron_3 and,
 // where it is installed, OpenMesh (through CGAL's BGL adapter), as input and
 // as output, their poses as dynamic property maps, through the same calls a
-// Surface_mesh user makes.
+// Surface_mesh user makes; the library's pose containers and field writer on
+// a Polyhedron_3.
 #include "test_meshes.h"
 
 #include <CGAL/Polyhedron_3.h>
@@ -13,6 +14,8 @@
 #include <CGAL/boost/graph/graph_traits_PolyMesh_ArrayKernelT.h>
 #include <CGAL/boost/graph/properties_PolyMesh_ArrayKernelT.h>
 #endif
+
+#include <map>
 
 namespace {
 
@@ -155,4 +158,87 @@ TEST(FaceGraphs, FieldFileOfAPolyhedronHoldsWhatTheSurfaceMeshsHolds) {
     EXPECT_LT((metric_poly[f] - Eigen::Matrix3d(c.asDiagonal())).norm(), 1e-12) << "face " << std::size_t(f);
     EXPECT_NEAR(guidance_poly[f].weight, c.x(), 1e-12) << "face " << std::size_t(f);
   }
+}
+
+// The library's own pose containers on a Polyhedron_3: a Pose_set made from
+// one (and copied, so that its vertex index map, keyed by handles, must be
+// made again), and a Pose_file_sequence reading the files into one. Vertex k
+// of each (in the graph's order) must hold vertex k's position in every pose,
+// and the pipeline must run on them as on the Surface_mesh set.
+TEST(FaceGraphs, PoseSetAndFileSequenceHoldAPolyhedron) {
+  const Poses poses = DAQM::make_arm_poses(3);
+  const std::string dir = (std::filesystem::temp_directory_path() / "daqm_polyhedron_poses").string();
+  std::filesystem::remove_all(dir);
+  DAQM::write_pose_set(poses, dir);
+  using Polyhedron_poses = DAQM::Pose_set<Point, Polyhedron>;
+  Polyhedron_poses copy;
+  {
+    Polyhedron poly;
+    CGAL::copy_face_graph(poses.reference_mesh(), poly);
+    // copy_face_graph numbers the vertices in the order of the edges: the
+    // positions of the later poses go in that order too.
+    std::vector<Point> p0;
+    for (auto v : vertices(poly)) p0.push_back(get(CGAL::vertex_point, poly, v));
+    Polyhedron_poses built(std::move(poly), "polyhedron pose 0");
+    std::map<std::array<double, 3>, std::size_t> index_of;
+    for (std::size_t k = 0; k < p0.size(); ++k) index_of[{p0[k].x(), p0[k].y(), p0[k].z()}] = k;
+    ASSERT_EQ(index_of.size(), p0.size());
+    for (std::size_t i = 1; i < poses.number_of_poses(); ++i) {
+      std::vector<Point> positions(p0.size());
+      for (Vertex v : poses.reference_mesh().vertices()) {
+        const Point& p = poses.reference_mesh().point(v);
+        positions[index_of.at({p.x(), p.y(), p.z()})] = poses.positions(i)[std::size_t(v)];
+      }
+      built.add_pose(std::move(positions), "polyhedron pose " + std::to_string(i));
+    }
+    copy = built;
+  }  // the original set and its Polyhedron are gone
+  const DAQM::Pose_file_sequence<Point, Polyhedron> files({dir});
+  ASSERT_EQ(files.number_of_poses(), poses.number_of_poses());
+  ASSERT_EQ(num_vertices(files.reference_mesh()), poses.reference_mesh().number_of_vertices());
+  ASSERT_EQ(num_faces(files.reference_mesh()), poses.reference_mesh().number_of_faces());
+  for (std::size_t i = 0; i < poses.number_of_poses(); ++i) {
+    // The files: vertex k is the file's (and the Surface_mesh's) vertex k.
+    files.visit_pose(i, [&](const auto& map) {
+      std::size_t k = 0, wrong = 0;
+      for (auto v : vertices(files.reference_mesh())) wrong += get(map, v) != poses.positions(i)[k++];
+      EXPECT_EQ(wrong, 0u) << "pose file sequence, pose " << i;
+    });
+    // The copied set: every vertex where the Surface_mesh's vertex at its pose-0 point is.
+    if (i > 0) continue;
+    std::size_t wrong = 0;
+    for (auto v : vertices(copy.reference_mesh())) wrong += get(copy.pose_point_map(0), v) != get(CGAL::vertex_point, copy.reference_mesh(), v);
+    EXPECT_EQ(wrong, 0u) << "copied pose set, pose 0 against the mesh's points";
+  }
+  // Pose i of the copy against the Surface_mesh set, matched through pose 0's points.
+  std::map<std::array<double, 3>, Vertex> surface_vertex;
+  for (Vertex v : poses.reference_mesh().vertices()) {
+    const Point& p = poses.reference_mesh().point(v);
+    surface_vertex[{p.x(), p.y(), p.z()}] = v;
+  }
+  for (std::size_t i = 0; i < poses.number_of_poses(); ++i) {
+    std::size_t wrong = 0;
+    for (auto v : vertices(copy.reference_mesh())) {
+      const Point p0 = get(CGAL::vertex_point, copy.reference_mesh(), v);
+      wrong += get(copy.pose_point_map(i), v) != poses.positions(i)[std::size_t(surface_vertex.at({p0.x(), p0.y(), p0.z()}))];
+    }
+    EXPECT_EQ(wrong, 0u) << "copied pose set, pose " << i;
+  }
+  // The pipeline on both, as on the Surface_mesh set.
+  const auto options = DAQM::parameters::number_of_output_faces(500).number_of_threads(2);
+  for (int which = 0; which < 2; ++which) {
+    Polyhedron quad;
+    const auto r = which == 0 ? DAQM::quadrangulate_poses(copy.reference_mesh(), copy, quad, options)
+                              : DAQM::quadrangulate_poses(files.reference_mesh(), files, quad, options);
+    const auto counts = DAQM::count_mesh_elements(quad);
+    EXPECT_EQ(counts.quads, counts.faces) << which;
+    EXPECT_NEAR(double(counts.faces), 500., 25.) << which;
+    EXPECT_EQ(counts.euler_characteristic, 2) << which;
+    const DAQM::Quad_mesh_evaluation e = which == 0 ? DAQM::evaluate_quad_mesh(copy.reference_mesh(), copy, quad, r.embedding)
+                                                    : DAQM::evaluate_quad_mesh(files.reference_mesh(), files, quad, r.embedding);
+    EXPECT_EQ(e.poses.size(), poses.number_of_poses()) << which;
+    EXPECT_LT(e.embedding_distance, 1e-9) << which;
+    EXPECT_LT(e.worst.hausdorff_relative, 0.05) << which;
+  }
+  std::filesystem::remove_all(dir);
 }

@@ -5,6 +5,8 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Deformation_aware_quad_meshing/input_error.h>
 #include <CGAL/Deformation_aware_quad_meshing/internal/mesh_file_reader.h>
 #include <CGAL/Deformation_aware_quad_meshing/internal/obj_pose_reader.h>
@@ -40,15 +42,25 @@ std::size_t first_non_finite(const std::vector<Point>& points) {
 /// A reference triangle mesh (pose 0) and the vertex positions of every pose,
 /// all with the reference connectivity. Models the `PoseRange` concept: pose
 /// `i` is handed out as a vertex point map on the reference mesh.
-template <typename Point = CGAL::Epick::Point_3>
+///
+/// \tparam Point the point type of the poses
+/// \tparam TriangleMesh the reference mesh's type, a model of `FaceListGraph`
+///         with a vertex point map of `Point` (`CGAL::Surface_mesh`,
+///         `CGAL::Polyhedron_3`, OpenMesh through CGAL's adapter); positions
+///         are indexed by its initialized vertex index map
+///         (`CGAL::get_initialized_vertex_index_map()`), which a copy of the
+///         set makes again for its own mesh
+template <typename Point = CGAL::Epick::Point_3, typename TriangleMesh = CGAL::Surface_mesh<Point>>
 class Pose_set {
 public:
   /// The point type of the poses.
   using Point_3 = Point;
   /// The reference mesh's type.
-  using Mesh = CGAL::Surface_mesh<Point>;
+  using Mesh = TriangleMesh;
   /// Its vertex type, the key of every pose's point map.
-  using vertex_descriptor = typename Mesh::Vertex_index;
+  using vertex_descriptor = typename boost::graph_traits<Mesh>::vertex_descriptor;
+  /// The reference's vertex index map: positions are indexed by it.
+  using Vertex_index_map = typename CGAL::GetInitializedVertexIndexMap<Mesh>::const_type;
 
   /// Vertex point map of one pose (lvalue property map on the reference mesh).
   struct Pose_point_map {
@@ -61,20 +73,39 @@ public:
     /// @}
     /// The pose's positions, indexed like the reference's vertices.
     const std::vector<Point>* points = nullptr;
+    /// The reference's vertex index map.
+    Vertex_index_map index;
     /// The position of `v` in the pose.
-    friend reference get(const Pose_point_map& m, key_type v) { return (*m.points)[std::size_t(v)]; }
+    friend reference get(const Pose_point_map& m, key_type v) { return (*m.points)[std::size_t(get(m.index, v))]; }
   };
 
   /// An empty set (no reference, no pose).
   Pose_set() = default;
   /// Takes the reference mesh; its own points are pose 0.
   explicit Pose_set(Mesh reference, std::string reference_name = "pose 0")
-      : m_mesh(std::move(reference)) {
-    std::vector<Point> p0(m_mesh.number_of_vertices());
-    for (auto v : m_mesh.vertices()) p0[std::size_t(v)] = m_mesh.point(v);
+      : m_mesh(std::move(reference)), m_index(index_map_of(m_mesh)) {
+    std::vector<Point> p0(num_vertices(m_mesh));
+    for (auto v : vertices(m_mesh)) p0[std::size_t(get(m_index, v))] = get(CGAL::vertex_point, m_mesh, v);
     m_positions.push_back(std::move(p0));
     m_names.push_back(std::move(reference_name));
   }
+  /// @{
+  /// Copies and moves: the vertex index map is made again for the mesh held
+  /// (a `Polyhedron_3`'s is keyed by the vertices' handles).
+  Pose_set(const Pose_set& other)
+      : m_mesh(other.m_mesh), m_index(index_map_of(m_mesh)), m_positions(other.m_positions), m_names(other.m_names) {}
+  Pose_set(Pose_set&& other) noexcept(std::is_nothrow_move_constructible<Mesh>::value)
+      : m_mesh(std::move(other.m_mesh)), m_index(index_map_of(m_mesh)), m_positions(std::move(other.m_positions)),
+        m_names(std::move(other.m_names)) {}
+  Pose_set& operator=(Pose_set other) {
+    using std::swap;
+    swap(m_mesh, other.m_mesh);
+    swap(m_positions, other.m_positions);
+    swap(m_names, other.m_names);
+    m_index = index_map_of(m_mesh);
+    return *this;
+  }
+  /// @}
 
   /// Appends a pose given by positions indexed like the reference vertices.
   void add_pose(std::vector<Point> positions, std::string name) {
@@ -98,14 +129,22 @@ public:
   /// Positions of pose `i`, indexed like the reference's vertices.
   const std::vector<Point>& positions(std::size_t i) const { return m_positions[i]; }
   /// Vertex point map of pose `i` on the reference mesh.
-  Pose_point_map pose_point_map(std::size_t i) const { return Pose_point_map{&m_positions[i]}; }
+  Pose_point_map pose_point_map(std::size_t i) const { return point_map_of(m_positions[i]); }
+  /// A vertex point map on the reference mesh reading `positions` (indexed
+  /// like the reference's vertices, kept alive by the caller).
+  Pose_point_map point_map_of(const std::vector<Point>& positions) const { return Pose_point_map{&positions, m_index}; }
+  /// The reference's vertex index map, which indexes every pose's positions.
+  const Vertex_index_map& vertex_index_map() const { return m_index; }
 
   /// PoseRange: calls f(vertex_point_map) for pose i.
   template <typename F>
   void visit_pose(std::size_t i, F&& f) const { f(pose_point_map(i)); }
 
 private:
+  static Vertex_index_map index_map_of(const Mesh& mesh) { return CGAL::get_initialized_vertex_index_map(mesh); }
+
   Mesh m_mesh;
+  Vertex_index_map m_index;
   std::vector<std::vector<Point>> m_positions;
   std::vector<std::string> m_names;
 };
@@ -219,6 +258,30 @@ CGAL::Surface_mesh<Point> reference_mesh_from_soup(const Polygon_soup<Point>& re
     }
   }
   return mesh;
+}
+
+/// The reference as a `TriangleMesh` whose vertex `i` (in the order of
+/// `vertices()`, so of index `i` once its index map is initialized) is point
+/// `i` of `soup`; `validated` is `soup` made into a `Surface_mesh` by
+/// `reference_mesh_from_soup()`, which has checked it. Built face by face:
+/// `copy_face_graph()` would number the vertices in the order of the edges.
+template <typename TriangleMesh, typename Point>
+TriangleMesh reference_mesh_as(const Polygon_soup<Point>& soup, CGAL::Surface_mesh<Point>&& validated) {
+  if constexpr (std::is_same<TriangleMesh, CGAL::Surface_mesh<Point>>::value) {
+    return std::move(validated);
+  } else {
+    TriangleMesh mesh;
+    using Vertex = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+    std::vector<Vertex> added;
+    added.reserve(soup.points.size());
+    const auto point_map = get(CGAL::vertex_point, mesh);
+    for (const Point& p : soup.points) {
+      added.push_back(add_vertex(mesh));
+      put(point_map, added.back(), p);
+    }
+    for (const auto& t : soup.faces) CGAL::Euler::add_face(std::array<Vertex, 3>{added[t[0]], added[t[1]], added[t[2]]}, mesh);
+    return mesh;
+  }
 }
 
 /// Throws unless `soup` has the vertex count and the face list of the reference.
@@ -404,13 +467,17 @@ Pose_set<Point> read_pose_set(const std::vector<std::string>& pose_arguments, in
 /// With `repair`, repaired as `read_pose_set()` does; deciding which vertices
 /// coincide in every pose then reads the later poses once more, if some
 /// share a point in pose 0.
-template <typename Point = CGAL::Epick::Point_3>
+///
+/// \tparam Point the point type of the poses
+/// \tparam TriangleMesh the reference mesh's type, as for `Pose_set`: the
+///         file's vertex `i` is the mesh's vertex of index `i`
+template <typename Point = CGAL::Epick::Point_3, typename TriangleMesh = CGAL::Surface_mesh<Point>>
 class Pose_file_sequence {
 public:
   /// The reference mesh's type.
-  using Mesh = CGAL::Surface_mesh<Point>;
+  using Mesh = TriangleMesh;
   /// Vertex point map of one pose on the reference mesh.
-  using Pose_point_map = typename Pose_set<Point>::Pose_point_map;
+  using Pose_point_map = typename Pose_set<Point, TriangleMesh>::Pose_point_map;
 
   /// Reads and validates the reference (pose 0); `pose_arguments` as `read_pose_set()` takes them (files, a folder,
   /// a .txt list). With `repair`, the reference is repaired and the report written there. Throws `Input_error`
@@ -420,14 +487,16 @@ public:
         m_reference_soup(internal::read_soup<Point>(m_files[0], internal::pose_label(0), repair != nullptr)) {
     const std::string where = internal::pose_label(0) + " (" + m_files[0] + ")";
     if (!repair) {
-      m_reference = Pose_set<Point>(internal::reference_mesh_from_soup(m_reference_soup, where), m_files[0]);
+      m_reference = Reference(internal::reference_mesh_as<TriangleMesh>(m_reference_soup, internal::reference_mesh_from_soup(m_reference_soup, where)),
+                              m_files[0]);
       return;
     }
     m_repair.emplace(internal::repair_reference(m_reference_soup, m_files[0], m_files.size(), [&](std::size_t i) {
       return internal::read_pose_positions(m_files[i], m_reference_soup, m_files[0], internal::pose_label(i), true);
     }));
     *repair = m_repair->report;
-    m_reference = Pose_set<Point>(internal::reference_mesh_from_soup(internal::repaired_soup(m_reference_soup, *m_repair), where), m_files[0]);
+    const internal::Polygon_soup<Point> repaired = internal::repaired_soup(m_reference_soup, *m_repair);
+    m_reference = Reference(internal::reference_mesh_as<TriangleMesh>(repaired, internal::reference_mesh_from_soup(repaired, where)), m_files[0]);
   }
 
   /// Poses, the reference included.
@@ -445,14 +514,15 @@ public:
     if (i == 0) return f(m_reference.pose_point_map(0));
     m_buffer = internal::read_pose_positions(m_files[i], m_reference_soup, m_files[0], internal::pose_label(i), m_repair.has_value());
     if (m_repair) m_buffer = m_repair->apply(m_buffer);
-    f(Pose_point_map{&m_buffer});
+    f(m_reference.point_map_of(m_buffer));
   }
 
 private:
+  using Reference = Pose_set<Point, TriangleMesh>;
   std::vector<std::string> m_files;
   internal::Polygon_soup<Point> m_reference_soup;  // as read: the later poses are checked against it
   std::optional<internal::Pose_soup_repair> m_repair;
-  Pose_set<Point> m_reference;
+  Reference m_reference;
   mutable std::vector<Point> m_buffer;
 };
 
