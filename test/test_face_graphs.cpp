@@ -170,6 +170,14 @@ TEST(FaceGraphs, PoseSetAndFileSequenceHoldAPolyhedron) {
   const std::string dir = (std::filesystem::temp_directory_path() / "daqm_polyhedron_poses").string();
   std::filesystem::remove_all(dir);
   DAQM::write_pose_set(poses, dir);
+  // Pose 0's points are distinct: they name the Surface_mesh's vertices.
+  std::map<std::array<double, 3>, Vertex> surface_vertex;
+  for (Vertex v : poses.reference_mesh().vertices()) {
+    const Point& p = poses.reference_mesh().point(v);
+    surface_vertex[{p.x(), p.y(), p.z()}] = v;
+  }
+  ASSERT_EQ(surface_vertex.size(), poses.reference_mesh().number_of_vertices());
+  auto surface_index = [&](const Point& p0) { return std::size_t(surface_vertex.at({p0.x(), p0.y(), p0.z()})); };
   using Polyhedron_poses = DAQM::Pose_set<Point, Polyhedron>;
   Polyhedron_poses copy;
   {
@@ -180,15 +188,9 @@ TEST(FaceGraphs, PoseSetAndFileSequenceHoldAPolyhedron) {
     std::vector<Point> p0;
     for (auto v : vertices(poly)) p0.push_back(get(CGAL::vertex_point, poly, v));
     Polyhedron_poses built(std::move(poly), "polyhedron pose 0");
-    std::map<std::array<double, 3>, std::size_t> index_of;
-    for (std::size_t k = 0; k < p0.size(); ++k) index_of[{p0[k].x(), p0[k].y(), p0[k].z()}] = k;
-    ASSERT_EQ(index_of.size(), p0.size());
     for (std::size_t i = 1; i < poses.number_of_poses(); ++i) {
-      std::vector<Point> positions(p0.size());
-      for (Vertex v : poses.reference_mesh().vertices()) {
-        const Point& p = poses.reference_mesh().point(v);
-        positions[index_of.at({p.x(), p.y(), p.z()})] = poses.positions(i)[std::size_t(v)];
-      }
+      std::vector<Point> positions;
+      for (const Point& p : p0) positions.push_back(poses.positions(i)[surface_index(p)]);
       built.add_pose(std::move(positions), "polyhedron pose " + std::to_string(i));
     }
     copy = built;
@@ -204,24 +206,10 @@ TEST(FaceGraphs, PoseSetAndFileSequenceHoldAPolyhedron) {
       for (auto v : vertices(files.reference_mesh())) wrong += get(map, v) != poses.positions(i)[k++];
       EXPECT_EQ(wrong, 0u) << "pose file sequence, pose " << i;
     });
-    // The copied set: every vertex where the Surface_mesh's vertex at its pose-0 point is.
-    if (i > 0) continue;
+    // The copy: every vertex where the Surface_mesh's vertex at its pose-0 point is.
     std::size_t wrong = 0;
-    for (auto v : vertices(copy.reference_mesh())) wrong += get(copy.pose_point_map(0), v) != get(CGAL::vertex_point, copy.reference_mesh(), v);
-    EXPECT_EQ(wrong, 0u) << "copied pose set, pose 0 against the mesh's points";
-  }
-  // Pose i of the copy against the Surface_mesh set, matched through pose 0's points.
-  std::map<std::array<double, 3>, Vertex> surface_vertex;
-  for (Vertex v : poses.reference_mesh().vertices()) {
-    const Point& p = poses.reference_mesh().point(v);
-    surface_vertex[{p.x(), p.y(), p.z()}] = v;
-  }
-  for (std::size_t i = 0; i < poses.number_of_poses(); ++i) {
-    std::size_t wrong = 0;
-    for (auto v : vertices(copy.reference_mesh())) {
-      const Point p0 = get(CGAL::vertex_point, copy.reference_mesh(), v);
-      wrong += get(copy.pose_point_map(i), v) != poses.positions(i)[std::size_t(surface_vertex.at({p0.x(), p0.y(), p0.z()}))];
-    }
+    for (auto v : vertices(copy.reference_mesh()))
+      wrong += get(copy.pose_point_map(i), v) != poses.positions(i)[surface_index(get(CGAL::vertex_point, copy.reference_mesh(), v))];
     EXPECT_EQ(wrong, 0u) << "copied pose set, pose " << i;
   }
   // The pipeline on both, as on the Surface_mesh set.

@@ -5,7 +5,6 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Deformation_aware_quad_meshing/input_error.h>
 #include <CGAL/Deformation_aware_quad_meshing/internal/mesh_file_reader.h>
@@ -133,8 +132,6 @@ public:
   /// A vertex point map on the reference mesh reading `positions` (indexed
   /// like the reference's vertices, kept alive by the caller).
   Pose_point_map point_map_of(const std::vector<Point>& positions) const { return Pose_point_map{&positions, m_index}; }
-  /// The reference's vertex index map, which indexes every pose's positions.
-  const Vertex_index_map& vertex_index_map() const { return m_index; }
 
   /// PoseRange: calls f(vertex_point_map) for pose i.
   template <typename F>
@@ -263,7 +260,7 @@ CGAL::Surface_mesh<Point> reference_mesh_from_soup(const Polygon_soup<Point>& re
 /// The reference as a `TriangleMesh` whose vertex `i` (in the order of
 /// `vertices()`, so of index `i` once its index map is initialized) is point
 /// `i` of `soup`; `validated` is `soup` made into a `Surface_mesh` by
-/// `reference_mesh_from_soup()`, which has checked it. Built face by face:
+/// `reference_mesh_from_soup()`, which has checked it. Made from the soup:
 /// `copy_face_graph()` would number the vertices in the order of the edges.
 template <typename TriangleMesh, typename Point>
 TriangleMesh reference_mesh_as(const Polygon_soup<Point>& soup, CGAL::Surface_mesh<Point>&& validated) {
@@ -271,15 +268,7 @@ TriangleMesh reference_mesh_as(const Polygon_soup<Point>& soup, CGAL::Surface_me
     return std::move(validated);
   } else {
     TriangleMesh mesh;
-    using Vertex = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
-    std::vector<Vertex> added;
-    added.reserve(soup.points.size());
-    const auto point_map = get(CGAL::vertex_point, mesh);
-    for (const Point& p : soup.points) {
-      added.push_back(add_vertex(mesh));
-      put(point_map, added.back(), p);
-    }
-    for (const auto& t : soup.faces) CGAL::Euler::add_face(std::array<Vertex, 3>{added[t[0]], added[t[1]], added[t[2]]}, mesh);
+    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(soup.points, soup.faces, mesh);
     return mesh;
   }
 }
