@@ -18,7 +18,16 @@ endif()
 target_compile_definitions(daqm_tests PRIVATE DAQM_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
                                              DAQM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 include(GoogleTest)
-gtest_discover_tests(daqm_tests DISCOVERY_TIMEOUT 60)
+# Cases that remesh whole shared pose sets (or many meshes) take minutes each
+# under AddressSanitizer and UndefinedBehaviorSanitizer, 10 to 20 times their
+# optimized time: they carry the label `slow`, so that .ci/sanitize runs the
+# rest of the suite (`ctest -LE slow`) within CI's time. Every case is
+# discovered once, by one of the two calls.
+set(DAQM_SLOW_TESTS "Data/*:CrossField.SalientGuidance*:QuadMesh.SharedPoseSets*:QuadMesh.AMouthShut*:\
+QuadMesh.FaceCountSearch*:QuadMesh.SambasHand*:IntegerParametrization.SharedSets*:QuadCleanup.*OnSharedSets:\
+PoseRepair.DirtySharedSet*:NamedParameters.Chains*:Evaluation.ExtremalMetric*:Evaluation.CreasesKeep*:FaceGraphs.*PipelinesQuadMesh*")
+gtest_discover_tests(daqm_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${DAQM_SLOW_TESTS}")
+gtest_discover_tests(daqm_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${DAQM_SLOW_TESTS}" PROPERTIES LABELS slow)
 
 # The command-line program, as a user runs it.
 if(TARGET daqm)
@@ -124,4 +133,4 @@ endif()
 add_test(NAME consumer.find_package
          COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
-set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 1500 COST 1000)
+set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 1500 COST 1000 LABELS slow)

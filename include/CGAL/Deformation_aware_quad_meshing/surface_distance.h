@@ -10,6 +10,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/exceptions.h>
 
 #include <array>
 #include <vector>
@@ -45,6 +46,24 @@ namespace internal {
 
 using Distance_kernel = CGAL::Epick;
 using Distance_mesh = CGAL::Surface_mesh<Distance_kernel::Point_3>;
+
+// CGAL 5.5's bounded-error Hausdorff distance asserts that the largest upper
+// bound left in its queue is positive (distance.h, is_positive(current_upmost)).
+// Where every triangle of `from` lies on `to` (a quad mesh snapped onto a
+// planar reference) that bound is 0, and so is the distance: the bound holds
+// the true distance from above and the lower bounds from below. Built
+// without NDEBUG, CGAL throws there instead of returning it.
+template <typename MeshFrom, typename MeshTo, typename NPFrom, typename NPTo>
+double one_sided_hausdorff(const MeshFrom& from, const MeshTo& to, double error_bound, const NPFrom& np_from,
+                           const NPTo& np_to) {
+  try {
+    return CGAL::Polygon_mesh_processing::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(from, to, error_bound,
+                                                                                                 np_from, np_to);
+  } catch (const CGAL::Assertion_exception& e) {
+    if (e.expression() != "is_positive(current_upmost)") throw;
+    return 0.;
+  }
+}
 
 template <typename TriangleMesh, typename VertexPointMap>
 class Triangle_distance_tree {
@@ -126,14 +145,13 @@ template <typename TriangleMeshA, typename VertexPointMapA, typename TriangleMes
 Surface_distance surface_distance(const TriangleMeshA& a, VertexPointMapA vpm_a, const TriangleMeshB& b,
                                   VertexPointMapB vpm_b, const Surface_distance_options& o = {},
                                   std::vector<double>* b_vertex_distances = nullptr) {
-  namespace PMP = CGAL::Polygon_mesh_processing;
   Surface_distance d;
   d.error_bound = o.error_bound;
   const auto np_a = CGAL::parameters::vertex_point_map(vpm_a).geom_traits(internal::Distance_kernel());
   const auto np_b = CGAL::parameters::vertex_point_map(vpm_b).geom_traits(internal::Distance_kernel());
   // Two one-sided calls rather than the symmetric one: both directions are reported.
-  d.a_to_b = PMP::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(a, b, o.error_bound, np_a, np_b);
-  d.b_to_a = PMP::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(b, a, o.error_bound, np_b, np_a);
+  d.a_to_b = internal::one_sided_hausdorff(a, b, o.error_bound, np_a, np_b);
+  d.b_to_a = internal::one_sided_hausdorff(b, a, o.error_bound, np_b, np_a);
   d.hausdorff = std::max(d.a_to_b, d.b_to_a);
   const internal::Triangle_distance_tree<TriangleMeshA, VertexPointMapA> tree_a(a, vpm_a);
   const internal::Triangle_distance_tree<TriangleMeshB, VertexPointMapB> tree_b(b, vpm_b);
