@@ -184,6 +184,10 @@ TEST(IntegerParametrization, NoPositionSingularityLeftOnSphereTorusAndOpenCylind
     EXPECT_EQ(ip.singularities_off_corners, 0u) << names[k] << " (before: " << ip.singularities_off_corners_before << ")";
     EXPECT_EQ(r.report.extraction.triangles + r.report.extraction.other_faces, 0u) << names[k];
     EXPECT_EQ(DAQM::count_mesh_elements(quad).quads, quad.number_of_faces()) << names[k];
+    // With every face sum zero and the singular points on corners, the offsets
+    // span as many cells as the extraction makes quads.
+    const double quads = double(r.report.extraction.quads);
+    EXPECT_NEAR(ip.lattice_cells, quads, 0.02 * quads + 4.) << names[k] << " (before the flow: " << ip.lattice_cells_before << ")";
   }
 }
 

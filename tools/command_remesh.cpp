@@ -95,7 +95,8 @@ void run_remesh(Remesh_options& o) {
                                     {"long_edges", ip.long_edges}, {"flipped_faces_before", ip.flipped_faces_before},
                                     {"flipped_faces", ip.flipped_faces},
                                     {"singularities_off_corners_before", ip.singularities_off_corners_before},
-                                    {"singularities_off_corners", ip.singularities_off_corners}};
+                                    {"singularities_off_corners", ip.singularities_off_corners},
+                                    {"lattice_cells_before", ip.lattice_cells_before}, {"lattice_cells", ip.lattice_cells}};
     const auto& x = r.extraction;
     j["extraction"] = {{"quads", x.quads}, {"triangles", x.triangles}, {"other_faces", x.other_faces},
                        {"collapsed_edges", x.collapsed_edges}, {"refused_collapses", x.refused_collapses},

@@ -46,6 +46,7 @@ void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrizati
   report.flipped_faces_before = before.flipped;
   report.long_edges_before = before.long_edges;
   report.singularities_off_corners_before = before.singular_off_corners;
+  report.lattice_cells_before = before.cells;
   std::vector<Eigen::Vector2i> r(nf, Eigen::Vector2i::Zero());
   for (std::size_t f = 0; f < nf; ++f)
     if (!L.cross_singular[f]) r[f] = L.residual(T, f);
@@ -214,6 +215,7 @@ void count_lattice_defects(const Domain& d, const Integer_lattice& L, Integer_pa
   report.flipped_faces = after.flipped;
   report.long_edges = after.long_edges;
   report.singularities_off_corners = after.singular_off_corners;
+  report.lattice_cells = after.cells;
 }
 
 /// Joins islands of rounding to the cluster around them (see below), then

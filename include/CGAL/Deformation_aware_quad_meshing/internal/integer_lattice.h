@@ -33,6 +33,12 @@ struct Integer_parametrization_report {
   /// quad mesh's irregular vertex there has no reference vertex to sit on, so
   /// the extraction leaves a non-quad to mend. Before and after the correction.
   std::size_t singularities_off_corners_before = 0, singularities_off_corners = 0;
+  /// Lattice cells the offsets span, before and after the correction: half the
+  /// integer triangle areas summed over the faces that are not cross-singular
+  /// (a face with a residual counts by two of its edges, so the first is an
+  /// estimate). After it, about the quads the extraction makes; the flow's
+  /// change is where the first sizing attempt's count leaves the target.
+  double lattice_cells_before = 0., lattice_cells = 0.;
 };
 
 namespace internal {
@@ -241,6 +247,7 @@ Integer_lattice build_integer_lattice(const Domain& d, const Hierarchy_level& fi
 /// faces are not counted), and edges with an offset component beyond one cell.
 struct Lattice_defects {
   std::size_t position_singular = 0, flipped = 0, long_edges = 0, singular_off_corners = 0;
+  double cells = 0.;  // half the integer area of the faces that are not cross-singular
 };
 
 /// Whether face f has a singular point: cross-singular and not degenerate
@@ -281,7 +288,9 @@ Lattice_defects lattice_defects(const Domain& d, const Integer_lattice& L) {
       continue;
     }
     if (L.residual(d.triangles, f) != Eigen::Vector2i::Zero()) ++n.position_singular;
-    if (L.integer_area(d.triangles, f) < 0) ++n.flipped;
+    const int area = L.integer_area(d.triangles, f);
+    if (area < 0) ++n.flipped;
+    n.cells += 0.5 * double(area);
   }
   for (const Eigen::Vector2i& t : L.offset)
     if (t.cwiseAbs().maxCoeff() > 1) ++n.long_edges;
