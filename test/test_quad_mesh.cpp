@@ -4,6 +4,7 @@
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 
 #include <map>
+#include <set>
 #include <optional>
 
 using namespace daqm_test;
@@ -222,6 +223,107 @@ TEST(QuadMesh, InputsFarFinerThanTheOutputGetFewerSweepsAndStillAGoodMesh) {
   EXPECT_LE(t.irregular_vertices, 16u);
   EXPECT_EQ(r.report.integer_parametrization.position_singularities_after, 0u);
   EXPECT_LT(r.embedding.max_distance, 1e-9);
+  // Decimated to about 16 vertices per cell before the fields (the collapse stops at 48 edges per cell).
+  EXPECT_GT(r.report.coarse_reference_vertices, 1500u);
+  EXPECT_LT(r.report.coarse_reference_vertices, 2500u);
+}
+
+namespace {
+
+/// The unit cube's surface, its 12 triangles split 1-to-4 at edge midpoints `levels` times.
+Mesh make_fine_box(int levels) {
+  std::vector<Eigen::Vector3d> p;
+  for (int i = 0; i < 8; ++i) p.push_back(Eigen::Vector3d(i & 1, (i >> 1) & 1, (i >> 2) & 1));
+  std::vector<std::array<std::uint32_t, 3>> t = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                                                 {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  for (int l = 0; l < levels; ++l) {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> mid;
+    auto m = [&](std::uint32_t a, std::uint32_t b) {
+      const auto key = std::minmax(a, b);
+      auto [it, fresh] = mid.try_emplace(key, std::uint32_t(p.size()));
+      if (fresh) p.push_back(0.5 * (p[a] + p[b]));
+      return it->second;
+    };
+    std::vector<std::array<std::uint32_t, 3>> next;
+    for (const auto& f : t) {
+      const std::uint32_t ab = m(f[0], f[1]), bc = m(f[1], f[2]), ca = m(f[2], f[0]);
+      next.insert(next.end(), {{f[0], ab, ca}, {ab, f[1], bc}, {ca, bc, f[2]}, {ab, bc, ca}});
+    }
+    t = std::move(next);
+  }
+  Mesh box;
+  for (const auto& x : p) box.add_vertex(pt(x));
+  for (const auto& f : t) box.add_face(Vertex(f[0]), Vertex(f[1]), Vertex(f[2]));
+  return box;
+}
+
+/// What the coarsening makes of mesh m for `cells` lattice cells (identity metric, no guidance).
+DAQM::internal::Coarse_reference coarsen(const Mesh& m, double cells) {
+  const DAQM::internal::Triangle_domain<Mesh> d(m, m.points());
+  const std::vector<Eigen::Matrix3d> identity(d.number_of_faces(), Eigen::Matrix3d::Identity());
+  return DAQM::internal::Reference_coarsening().run(d, identity, {}, cells);
+}
+
+/// The coarse mesh is closed or bounded as `closed` says, of Euler
+/// characteristic `euler`, with reference points only, an identity metric,
+/// and every parent face at a corner of its triangle.
+void expect_valid_coarse_mesh(const Mesh& m, const DAQM::internal::Coarse_reference& c, bool closed, int euler) {
+  const DAQM::internal::Refined_triangles& r = c.triangles;
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> edges;
+  for (const auto& t : r.triangles)
+    for (int k = 0; k < 3; ++k) ++edges[std::minmax(t[std::size_t(k)], t[std::size_t(k + 1) % 3])];
+  for (const auto& [e, n] : edges) EXPECT_EQ(n, closed ? 2 : n == 1 ? 1 : 2) << e.first << "-" << e.second;
+  EXPECT_EQ(int(r.points.size()) - int(edges.size()) + int(r.triangles.size()), euler);
+  std::set<std::array<double, 3>> reference;
+  for (auto v : m.vertices()) reference.insert({m.point(v).x(), m.point(v).y(), m.point(v).z()});
+  for (const auto& q : r.points) EXPECT_TRUE(reference.count({q.x(), q.y(), q.z()})) << q.transpose();
+  ASSERT_EQ(r.parent.size(), r.triangles.size());
+  ASSERT_EQ(c.metric.size(), r.triangles.size());
+  for (std::size_t t = 0; t < r.triangles.size(); ++t) {
+    EXPECT_LT((c.metric[t] - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+    const Eigen::Vector3d n = (r.points[r.triangles[t][1]] - r.points[r.triangles[t][0]])
+                                  .cross(r.points[r.triangles[t][2]] - r.points[r.triangles[t][0]]);
+    EXPECT_GT(n.norm(), 0.) << "triangle " << t;
+    bool shares_a_corner = false;
+    for (auto v : CGAL::vertices_around_face(m.halfedge(Mesh::Face_index(r.parent[t])), m))
+      for (std::uint32_t w : r.triangles[t]) shares_a_corner = shares_a_corner || (eig(m.point(v)) - r.points[w]).norm() == 0.;
+    EXPECT_TRUE(shares_a_corner) << "triangle " << t << " parent " << r.parent[t];
+  }
+}
+
+} // namespace
+
+TEST(QuadMesh, ReferencesFarFinerThanTheLatticeAreDecimatedKeepingBoundariesAndSharpEdges) {
+  // Over 32 vertices per cell: down to about 16, except the vertices of
+  // sharp edges and boundaries, which stay; at 32 or fewer nothing changes.
+  const Mesh box = make_fine_box(4);  // 1538 vertices, 3072 triangles, 16 segments along every edge
+  ASSERT_EQ(box.number_of_vertices(), 1538u);
+  EXPECT_TRUE(coarsen(box, 1538. / 32.).empty());
+  const DAQM::internal::Coarse_reference c = coarsen(box, 20.);
+  ASSERT_FALSE(c.empty());
+  expect_valid_coarse_mesh(box, c, true, 2);
+  std::set<std::array<double, 3>> kept;
+  for (const auto& q : c.triangles.points) kept.insert({q.x(), q.y(), q.z()});
+  std::size_t on_edges = 0;
+  for (auto v : box.vertices()) {
+    const Point& q = box.point(v);
+    const int on_faces = (q.x() == 0. || q.x() == 1.) + (q.y() == 0. || q.y() == 1.) + (q.z() == 0. || q.z() == 1.);
+    if (on_faces < 2) continue;
+    ++on_edges;
+    EXPECT_TRUE(kept.count({q.x(), q.y(), q.z()})) << eig(q).transpose();
+  }
+  EXPECT_EQ(on_edges, 12u * 15u + 8u);
+  EXPECT_LT(c.triangles.points.size(), on_edges + 200u);
+
+  const Mesh plane = make_plane(64);  // 4225 vertices, 256 on the boundary
+  const DAQM::internal::Coarse_reference p = coarsen(plane, 10.);
+  ASSERT_FALSE(p.empty());
+  expect_valid_coarse_mesh(plane, p, false, 1);
+  std::set<std::array<double, 3>> kept_plane;
+  for (const auto& q : p.triangles.points) kept_plane.insert({q.x(), q.y(), q.z()});
+  for (auto v : plane.vertices())
+    if (plane.is_border(v)) EXPECT_TRUE(kept_plane.count({plane.point(v).x(), plane.point(v).y(), 0.})) << eig(plane.point(v)).transpose();
+  EXPECT_LT(p.triangles.points.size(), 256u + 300u);
 }
 
 TEST(QuadMesh, FaceCountSearchKeepsTheNearestAttemptAndReportsEveryOne) {

@@ -65,6 +65,7 @@ void run_fields(Fields_options& o) {
   if (o.repair) j["repair"] = repair_json(o);
   j["lattice_scale"] = r.position_field.lattice_scale;
   j["refinement_levels"] = r.refinement_levels;
+  j["coarse_reference_vertices"] = r.coarse_reference_vertices;
   j["levels"] = c.levels;
   j["index_sum_quarters"] = c.index_sum_quarters;
   for (const auto& s : c.singularities) j["cross_singularities"].push_back({{"face", s.face}, {"quarter_index", s.quarter_index}});

@@ -81,6 +81,7 @@ void run_remesh(Remesh_options& o) {
                          {"threads", o.threads}});
     j["output"] = counts;
     j["fields"] = {{"refinement_levels", r.refinement_levels}, {"vertices", r.field_vertices},
+                   {"coarse_reference_vertices", r.coarse_reference_vertices},
                    {"lattice_scale", r.position_field.lattice_scale}, {"sizing_attempts", r.sizing_attempts()},
                    {"attempt_faces", r.attempt_faces}, {"attempt_scales", r.attempt_scales},
                    {"cross_singularities", r.cross_field.singularities.size()},

@@ -9,6 +9,7 @@
 #include <CGAL/Deformation_aware_quad_meshing/quad_extraction.h>
 #include <CGAL/Deformation_aware_quad_meshing/internal/boundary_chords.h>
 #include <CGAL/Deformation_aware_quad_meshing/internal/quad_cleanup.h>
+#include <CGAL/Deformation_aware_quad_meshing/internal/reference_coarsening.h>
 #include <CGAL/Deformation_aware_quad_meshing/internal/reference_refinement.h>
 #include <CGAL/Deformation_aware_quad_meshing/internal/sheet_projection.h>
 
@@ -31,6 +32,9 @@ struct Quadrangulation_report {
   Quad_cleanup_report cleanup;                             ///< and its clean-up
   int refinement_levels = 0;      ///< bisection passes over the reference before the fields (edges to one cell)
   std::size_t field_vertices = 0; ///< vertices the fields were solved on
+  /// Vertices of the decimated reference the fields started from when the
+  /// input has over 32 vertices per lattice cell (16 per cell then); 0: not decimated.
+  std::size_t coarse_reference_vertices = 0;
   std::vector<std::size_t> attempt_faces;  ///< per position-field solve to hit the face count, the count it gave, in order
   std::vector<double> attempt_scales;      ///< the lattice scale h of each of them
   /// Position-field solves made to hit the face count.
@@ -206,14 +210,24 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   // 1-to-4 refinement to a third of a cell, cheburashka 592; edges to half a
   // cell, cheburashka 465, cat 770; to one cell, cheburashka 264, cat 443,
   // samba 281, in a third of the time.
+  internal::Coarse_reference coarse = internal::Reference_coarsening().run(domain, metric_of, guidance_of, target);
+  const bool coarsened = !coarse.empty();
+  if (coarsened) {
+    metric_of = std::move(coarse.metric);
+    guidance_of = std::move(coarse.guidance);
+    report.coarse_reference_vertices = coarse.triangles.points.size();
+  }
   internal::Refined_triangles fine =
-      internal::refine_long_edges(domain.reference_points, domain.triangles, metric_of, h, std::size_t(1) << 24);
+      coarsened ? internal::refine_long_edges(coarse.triangles.points, coarse.triangles.triangles, metric_of, h, std::size_t(1) << 24)
+                : internal::refine_long_edges(domain.reference_points, domain.triangles, metric_of, h, std::size_t(1) << 24);
   report.refinement_levels = fine.passes;
   // The metric and guidance per refined face are read through the parent,
   // not copied, and the refined mesh is never built as a Surface_mesh: at 844k
   // triangles they were 260 MB of the peak. Unrefined, the fields' domain
   // takes the reference's arrays, which the projections below then use.
-  const bool refined = fine.passes > 0;
+  // Coarsened, the fields' domain is the coarse mesh (refined or not) and the
+  // reference stays whole for the projections.
+  const bool refined = fine.passes > 0 || coarsened;
   internal::Field_problem<internal::Work_mesh> problem = [&] {
     using Fine_face = internal::Work_mesh::Face_index;
     const auto fine_metric = boost::make_function_property_map<Fine_face>(
@@ -241,6 +255,11 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     internal::release(fine_domain.vertex_normals);  // copied into the finest level too
     return internal::Field_problem<internal::Work_mesh>(std::move(fine_domain), std::move(finest), std::move(tangents));
   }();
+  // From here on the refined triangles name the reference faces they lie on.
+  if (coarsened) {
+    for (std::uint32_t& p : fine.parent) p = coarse.triangles.parent[p];
+    internal::release(coarse.triangles.parent);
+  }
   const internal::Triangle_geometry& surface =
       refined ? static_cast<const internal::Triangle_geometry&>(domain) : problem.domain;
   internal::release(domain.edge_inverse);  // the Jacobians are done
