@@ -146,26 +146,36 @@ TEST(QuadMesh, EuclideanPlaneIsARegularGridInsideAndHitsTheFaceCount) {
 }
 
 TEST(QuadMesh, StretchedPoseGivesQuadsOfAspectRatioTwo) {
-  Mesh tri = make_plane(40);
-  Poses poses(tri);
-  poses.add_pose(deformed(tri, [](const Eigen::Vector3d& x) { return Eigen::Vector3d(2. * x.x(), x.y(), 0.); }), "stretched");
-  Mesh quad;
-  // The max of I and diag(4, 1) is diag(4, 1): unit quads are half as wide as they are high.
-  DAQM::quadrangulate_poses(poses.reference_mesh(), poses, quad,
-                            DAQM::parameters::number_of_output_faces(
-                                600., DAQM::parameters::orientation_guidance(DAQM::No_guidance())));
-  std::vector<double> aspect;
-  for (Face f : quad.faces()) {
-    std::vector<Eigen::Vector3d> c;
-    for (Vertex v : CGAL::vertices_around_face(quad.halfedge(f), quad)) c.push_back(eig(quad.point(v)));
-    ASSERT_EQ(c.size(), 4u);
-    if (std::min({c[0].x(), c[0].y(), 1. - c[0].x(), 1. - c[0].y()}) < 0.15) continue;
-    const double a = 0.5 * ((c[1] - c[0]).norm() + (c[3] - c[2]).norm()), b = 0.5 * ((c[2] - c[1]).norm() + (c[0] - c[3]).norm());
-    aspect.push_back(std::max(a, b) / std::min(a, b));
+  // Also on a plane 8 times as fine at 500 quads (52 vertices per cell), decimated before the
+  // fields: its coarse faces carry the stretch, and its boundary stays on the square's.
+  for (const auto& [n, faces] : {std::pair<int, double>(40, 600.), std::pair<int, double>(160, 500.)}) {
+    Mesh tri = make_plane(n);
+    Poses poses(tri);
+    poses.add_pose(deformed(tri, [](const Eigen::Vector3d& x) { return Eigen::Vector3d(2. * x.x(), x.y(), 0.); }), "stretched");
+    Mesh quad;
+    // The max of I and diag(4, 1) is diag(4, 1): unit quads are half as wide as they are high.
+    const auto r = DAQM::quadrangulate_poses(poses.reference_mesh(), poses, quad,
+                                             DAQM::parameters::number_of_output_faces(
+                                                 faces, DAQM::parameters::orientation_guidance(DAQM::No_guidance())));
+    EXPECT_EQ(r.report.coarse_reference_vertices > 0, n == 160) << n;
+    std::vector<double> aspect;
+    for (Face f : quad.faces()) {
+      std::vector<Eigen::Vector3d> c;
+      for (Vertex v : CGAL::vertices_around_face(quad.halfedge(f), quad)) c.push_back(eig(quad.point(v)));
+      ASSERT_EQ(c.size(), 4u);
+      if (std::min({c[0].x(), c[0].y(), 1. - c[0].x(), 1. - c[0].y()}) < 0.15) continue;
+      const double a = 0.5 * ((c[1] - c[0]).norm() + (c[3] - c[2]).norm()), b = 0.5 * ((c[2] - c[1]).norm() + (c[0] - c[3]).norm());
+      aspect.push_back(std::max(a, b) / std::min(a, b));
+    }
+    ASSERT_GT(aspect.size(), 50u);
+    std::nth_element(aspect.begin(), aspect.begin() + std::ptrdiff_t(aspect.size() / 2), aspect.end());
+    EXPECT_NEAR(aspect[aspect.size() / 2], 2., 0.2) << n;
+    for (auto h : quad.halfedges()) {
+      if (!quad.is_border(h)) continue;
+      const Eigen::Vector3d m = 0.5 * (eig(quad.point(quad.source(h))) + eig(quad.point(quad.target(h))));
+      EXPECT_LT(std::min({m.x(), m.y(), 1. - m.x(), 1. - m.y()}), 1e-3) << n << ": " << m.transpose();
+    }
   }
-  ASSERT_GT(aspect.size(), 50u);
-  std::nth_element(aspect.begin(), aspect.begin() + std::ptrdiff_t(aspect.size() / 2), aspect.end());
-  EXPECT_NEAR(aspect[aspect.size() / 2], 2., 0.2);
 }
 
 TEST(QuadMesh, BentRegionGetsDenserWithTheMaximumOverPoses) {
