@@ -217,9 +217,9 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     guidance_of = std::move(coarse.guidance);
     report.coarse_reference_vertices = coarse.triangles.points.size();
   }
-  internal::Refined_triangles fine =
-      coarsened ? internal::refine_long_edges(coarse.triangles.points, coarse.triangles.triangles, metric_of, h, std::size_t(1) << 24)
-                : internal::refine_long_edges(domain.reference_points, domain.triangles, metric_of, h, std::size_t(1) << 24);
+  internal::Refined_triangles fine = internal::refine_long_edges(
+      coarsened ? coarse.triangles.points : domain.reference_points,
+      coarsened ? coarse.triangles.triangles : domain.triangles, metric_of, h, std::size_t(1) << 24);
   report.refinement_levels = fine.passes;
   // The metric and guidance per refined face are read through the parent,
   // not copied, and the refined mesh is never built as a Surface_mesh: at 844k

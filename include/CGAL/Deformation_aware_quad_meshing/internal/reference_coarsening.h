@@ -106,18 +106,13 @@ struct Reference_coarsening {
     auto kept = m.add_property_map<vertex, char>("v:kept", 0).first;
     auto sharp = m.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
     for (vertex v : m.vertices()) origin[v] = std::uint32_t(v);
-    for (Mesh::Edge_index e : m.edges()) {
-      const Mesh::Halfedge_index h = m.halfedge(e);
-      bool keep = m.is_border(e);
-      if (!keep) {
-        const Eigen::Vector3d& a = d.unit_normals[std::size_t(m.face(h))];
-        const Eigen::Vector3d& b = d.unit_normals[std::size_t(m.face(m.opposite(h)))];
-        keep = a.squaredNorm() > 0. && b.squaredNorm() > 0. && a.dot(b) < sharp_cosine;
+    for (std::size_t f = 0; f < d.number_of_faces(); ++f)
+      for (int k = 0; k < 3; ++k) {
+        if (!d.is_feature_edge(f, k, sharp_cosine)) continue;
+        const vertex a(d.triangles[f][k]), b(d.triangles[f][(k + 1) % 3]);
+        sharp[m.edge(m.halfedge(a, b))] = true;
+        kept[a] = kept[b] = 1;
       }
-      if (!keep) continue;
-      sharp[e] = true;
-      kept[m.source(h)] = kept[m.target(h)] = 1;
-    }
     const std::size_t target_edges = std::size_t(3. * vertices_per_cell * cells);
     namespace SMS = CGAL::Surface_mesh_simplification;
     SMS::Count_stop_predicate<Mesh> stop(target_edges);
@@ -134,6 +129,7 @@ struct Reference_coarsening {
     Refined_triangles& r = out.triangles;
     for (std::size_t v = 0; v < n; ++v)
       if (index[v] == 0) { index[v] = std::uint32_t(r.points.size()); r.points.push_back(d.reference_points[v]); }
+    std::vector<std::uint32_t> around;  // the reference faces at a coarse triangle's corners
     for (Mesh::Face_index f : m.faces()) {
       std::array<std::uint32_t, 3> t{};
       std::array<std::uint32_t, 3> o{};
@@ -144,7 +140,7 @@ struct Reference_coarsening {
       Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
       double area = 0., nearest = std::numeric_limits<double>::infinity();
       std::uint32_t parent = d.vertex_faces[d.vertex_face_offsets[o[0]]];
-      std::vector<std::uint32_t> around;
+      around.clear();
       for (std::uint32_t c : o)
         for (std::size_t i = d.vertex_face_offsets[c]; i < d.vertex_face_offsets[c + 1]; ++i) around.push_back(d.vertex_faces[i]);
       std::sort(around.begin(), around.end());

@@ -67,11 +67,13 @@ struct Triangle_geometry {
 
   /// Edge k of face f is a boundary edge or a crease. A crease is reported
   /// from one of its two faces only, so that every edge counts once.
-  bool is_feature_edge(std::size_t f, int k) const {
+  bool is_feature_edge(std::size_t f, int k) const { return is_feature_edge(f, k, crease_cosine); }
+  /// The same with creases at normal cosines below `cosine`.
+  bool is_feature_edge(std::size_t f, int k, double cosine) const {
     const std::int32_t g = face_neighbours[f][k];
     if (g < 0) return true;
     return std::int64_t(f) < g && !degenerate[f] && !degenerate[std::size_t(g)] &&
-           unit_normals[f].dot(unit_normals[std::size_t(g)]) < crease_cosine;
+           unit_normals[f].dot(unit_normals[std::size_t(g)]) < cosine;
   }
   std::vector<Eigen::Vector3d> vertex_normals;
   std::vector<std::size_t> vertex_face_offsets;  // CSR: faces incident to each vertex
