@@ -39,23 +39,16 @@ inline Mesh make_plane(int n, double size = 1.) {
   return m;
 }
 
-/// Icosphere of radius r after `levels` 1-to-4 subdivisions, vertices projected.
-inline Mesh make_sphere(double r, int levels) {
-  const double t = (1. + std::sqrt(5.)) / 2.;
-  std::vector<Eigen::Vector3d> p = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                                    {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  std::vector<std::array<std::size_t, 3>> f = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11},
-                                               {1, 5, 9}, {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                                               {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8}, {3, 8, 9},
-                                               {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
-  for (auto& q : p) q.normalize();
+/// Triangles split 1-to-4 `levels` times; the point between a and b is midpoint(a, b).
+inline void subdivide_1_to_4(std::vector<Eigen::Vector3d>& p, std::vector<std::array<std::size_t, 3>>& f, int levels,
+                             const std::function<Eigen::Vector3d(const Eigen::Vector3d&, const Eigen::Vector3d&)>& midpoint) {
   for (int l = 0; l < levels; ++l) {
     std::map<std::pair<std::size_t, std::size_t>, std::size_t> mid;
     auto m = [&](std::size_t a, std::size_t b) {
       auto key = std::minmax(a, b);
       auto it = mid.find(key);
       if (it != mid.end()) return it->second;
-      p.push_back((p[a] + p[b]).normalized());
+      p.push_back(midpoint(p[a], p[b]));
       return mid[key] = p.size() - 1;
     };
     std::vector<std::array<std::size_t, 3>> g;
@@ -68,10 +61,38 @@ inline Mesh make_sphere(double r, int levels) {
     }
     f.swap(g);
   }
+}
+
+inline Mesh mesh_of(const std::vector<Eigen::Vector3d>& p, const std::vector<std::array<std::size_t, 3>>& f) {
   Mesh mesh;
-  for (auto& q : p) mesh.add_vertex(pt(r * q));
+  for (auto& q : p) mesh.add_vertex(pt(q));
   for (auto& tri : f) mesh.add_face(Vertex(std::uint32_t(tri[0])), Vertex(std::uint32_t(tri[1])), Vertex(std::uint32_t(tri[2])));
   return mesh;
+}
+
+/// Icosphere of radius r after `levels` 1-to-4 subdivisions, vertices projected.
+inline Mesh make_sphere(double r, int levels) {
+  const double t = (1. + std::sqrt(5.)) / 2.;
+  std::vector<Eigen::Vector3d> p = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                                    {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<std::array<std::size_t, 3>> f = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11},
+                                               {1, 5, 9}, {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                               {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8}, {3, 8, 9},
+                                               {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  for (auto& q : p) q.normalize();
+  subdivide_1_to_4(p, f, levels, [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return Eigen::Vector3d((a + b).normalized()); });
+  for (auto& q : p) q *= r;
+  return mesh_of(p, f);
+}
+
+/// The unit cube's surface, its 12 triangles split 1-to-4 at edge midpoints `levels` times.
+inline Mesh make_fine_box(int levels) {
+  std::vector<Eigen::Vector3d> p;
+  for (int i = 0; i < 8; ++i) p.push_back(Eigen::Vector3d(i & 1, (i >> 1) & 1, (i >> 2) & 1));
+  std::vector<std::array<std::size_t, 3>> f = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                                               {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  subdivide_1_to_4(p, f, levels, [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return Eigen::Vector3d(0.5 * (a + b)); });
+  return mesh_of(p, f);
 }
 
 /// Open cylinder of radius r around the z axis, z in [0, h].

@@ -240,33 +240,6 @@ TEST(QuadMesh, InputsFarFinerThanTheOutputGetFewerSweepsAndStillAGoodMesh) {
 
 namespace {
 
-/// The unit cube's surface, its 12 triangles split 1-to-4 at edge midpoints `levels` times.
-Mesh make_fine_box(int levels) {
-  std::vector<Eigen::Vector3d> p;
-  for (int i = 0; i < 8; ++i) p.push_back(Eigen::Vector3d(i & 1, (i >> 1) & 1, (i >> 2) & 1));
-  std::vector<std::array<std::uint32_t, 3>> t = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
-                                                 {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
-  for (int l = 0; l < levels; ++l) {
-    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> mid;
-    auto m = [&](std::uint32_t a, std::uint32_t b) {
-      const auto key = std::minmax(a, b);
-      auto [it, fresh] = mid.try_emplace(key, std::uint32_t(p.size()));
-      if (fresh) p.push_back(0.5 * (p[a] + p[b]));
-      return it->second;
-    };
-    std::vector<std::array<std::uint32_t, 3>> next;
-    for (const auto& f : t) {
-      const std::uint32_t ab = m(f[0], f[1]), bc = m(f[1], f[2]), ca = m(f[2], f[0]);
-      next.insert(next.end(), {{f[0], ab, ca}, {ab, f[1], bc}, {ca, bc, f[2]}, {ab, bc, ca}});
-    }
-    t = std::move(next);
-  }
-  Mesh box;
-  for (const auto& x : p) box.add_vertex(pt(x));
-  for (const auto& f : t) box.add_face(Vertex(f[0]), Vertex(f[1]), Vertex(f[2]));
-  return box;
-}
-
 /// What the coarsening makes of mesh m for `cells` lattice cells (identity metric, no guidance).
 DAQM::internal::Coarse_reference coarsen(const Mesh& m, double cells) {
   const DAQM::internal::Triangle_domain<Mesh> d(m, m.points());
