@@ -4,6 +4,11 @@
 // soup reader (the path of pose 0 and of OFF and PLY poses). Wall-clock, best
 // of three runs; MB/s counts the files' bytes.
 //
+// Then the metric stage of `daqm metric --combine max` on the same frames,
+// reading included: curvature guidance from 64 evenly spaced poses (the
+// default `guidance_poses`) and from every pose, stretch guidance and none,
+// 2 threads, and how far the sampled guidance is from the every-pose one.
+//
 // `--ply-frames N` (0: skipped) adds the long-animation case: the arm at
 // about 50k faces written as N binary PLY frames (each made alone, so the
 // generator never holds the animation), then read streamed by a
@@ -70,6 +75,55 @@ std::vector<std::string> write_ply_frames(std::size_t n, const std::filesystem::
   return files;
 }
 
+template <typename Guidance>
+double timed_metric(const std::string& dir, const Guidance& guidance, std::size_t guidance_poses,
+                    std::vector<DAQM::Guidance_direction>& out, std::size_t& guided) {
+  const auto t0 = std::chrono::steady_clock::now();
+  DAQM::Pose_set<> poses = DAQM::read_pose_set({dir}, 2);
+  using Mesh = DAQM::Pose_set<>::Mesh;
+  Mesh& mesh = poses.reference_mesh();
+  auto metric = mesh.add_property_map<Mesh::Face_index, Eigen::Matrix3d>("f:metric").first;
+  auto field = mesh.add_property_map<Mesh::Face_index, DAQM::Guidance_direction>("f:guidance").first;
+  DAQM::Approximate_maximum_combiner max;
+  const auto r = DAQM::compute_deformation_metric(mesh, poses, DAQM::Euclidean_metric(), max, guidance, metric, field,
+                                                  DAQM::parameters::number_of_threads(2).guidance_poses(guidance_poses));
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  guided = r.guided_poses;
+  out.clear();
+  for (auto f : mesh.faces()) out.push_back(field[f]);
+  return s;
+}
+
+// Read and metric stage of `daqm metric --combine max`, 2 threads.
+void animation_metric(const std::string& dir, std::size_t frames) {
+  std::vector<DAQM::Guidance_direction> every, sampled, unused;
+  std::size_t guided = 0;
+  std::printf("\n| %zu OBJ frames, read + metric (max, 2 threads) | guided poses | seconds | guidance vs every pose: "
+              "mean / max angle, mean weight change |\n|---|---:|---:|---|\n", frames);
+  const double all_s = timed_metric(dir, DAQM::Curvature_guidance(), 0, every, guided);
+  const std::size_t all_guided = guided;
+  const double sampled_s = timed_metric(dir, DAQM::Curvature_guidance(), 64, sampled, guided);
+  double sum = 0., worst = 0., weight = 0.;
+  std::size_t n = 0;
+  for (std::size_t f = 0; f < every.size(); ++f) {
+    if (!(every[f].weight > 0. && sampled[f].weight > 0.)) continue;
+    // Angle between the two crosses, in [0, 45] degrees.
+    const double c = std::min(1., std::abs(every[f].direction.dot(sampled[f].direction)));
+    const double a = std::acos(c) * 180. / 3.141592653589793;
+    const double angle = std::min(a, 90. - a);
+    sum += angle;
+    worst = std::max(worst, angle);
+    weight += std::abs(every[f].weight - sampled[f].weight);
+    ++n;
+  }
+  std::printf("| curvature guidance, guidance_poses 64 (default) | %zu | %.2f | %.2f / %.2f degrees, %.4f (%zu guided faces) |\n",
+              guided, sampled_s, n ? sum / double(n) : 0., worst, n ? weight / double(n) : 0., n);
+  std::printf("| curvature guidance, every pose (guidance_poses 0) | %zu | %.2f | |\n", all_guided, all_s);
+  std::printf("| stretch guidance, guidance_poses 64 | %zu | %.2f | |\n", guided,
+              timed_metric(dir, DAQM::Stretch_guidance(), 64, unused, guided));
+  std::printf("| no guidance | 0 | %.2f | |\n", timed_metric(dir, DAQM::No_guidance(), 64, unused, guided));
+}
+
 void long_binary_animation(std::size_t frames) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / "daqm_bench_ply_frames";
@@ -129,6 +183,7 @@ int main(int argc, char** argv) {
     for (const std::string& f : files) DAQM::internal::read_soup<CGAL::Epick::Point_3>(f, "pose");
   });
   std::printf("| CGAL::IO::read_polygon_soup | 1 | %zu | %.1f | %.3f | %.0f |\n", files.size(), mb, s, mb / s);
+  animation_metric(dir.string(), files.size());
   fs::remove_all(dir);
   if (ply_frames > 0) long_binary_animation(ply_frames);
   return 0;

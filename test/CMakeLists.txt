@@ -37,6 +37,8 @@ if(TARGET daqm)
   add_test(NAME cli.metric COMMAND daqm metric ${arm} --metric shape --combine exact-max
            --out ${CMAKE_CURRENT_BINARY_DIR}/arm_fields.ply --report ${CMAKE_CURRENT_BINARY_DIR}/arm_report.json)
   set_tests_properties(cli.metric PROPERTIES FIXTURES_REQUIRED arm PASS_REGULAR_EXPRESSION "unit quads.*ratio 1\\.[1-9]")
+  add_test(NAME cli.metric_guidance_poses COMMAND daqm metric ${arm} --guidance-poses 2 --quiet)
+  set_tests_properties(cli.metric_guidance_poses PROPERTIES FIXTURES_REQUIRED arm PASS_REGULAR_EXPRESSION "guided poses +2\n")
   add_test(NAME cli.missing_file_fails COMMAND daqm metric ${CMAKE_CURRENT_BINARY_DIR}/no_such_pose.obj)
   set_tests_properties(cli.missing_file_fails PROPERTIES WILL_FAIL TRUE)
   add_test(NAME cli.missing_file_message COMMAND daqm metric ${CMAKE_CURRENT_BINARY_DIR}/no_such_pose.obj)

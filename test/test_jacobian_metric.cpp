@@ -232,3 +232,85 @@ TEST(Guidance, StretchGuidanceFollowsThePrincipalStretch) {
     EXPECT_NEAR(maps.guidance[f].weight, 0.5, 1e-9);
   }
 }
+
+TEST(Guidance, LongAnimationsAreGuidedByEvenlySpacedPosesAndCombinedInEveryPose) {
+  for (const auto& [poses, limit] : {std::pair<std::size_t, std::size_t>{1000, 64}, {7, 3}, {65, 64}, {5, 2}}) {
+    const std::vector<char> s = DAQM::internal::guidance_pose_sample(poses, limit);
+    ASSERT_EQ(s.size(), poses);
+    EXPECT_EQ(std::size_t(std::count(s.begin(), s.end(), 1)), limit) << poses << " poses";
+    EXPECT_TRUE(s.front() && s.back()) << poses << " poses";
+    std::size_t last = 0, widest = 0, narrowest = poses;
+    for (std::size_t i = 1; i < poses; ++i)
+      if (s[i]) { widest = std::max(widest, i - last); narrowest = std::min(narrowest, i - last); last = i; }
+    EXPECT_LE(widest - narrowest, 1u) << poses << " poses";  // evenly spaced
+  }
+  for (const std::size_t limit : {0, 7, 100}) {
+    const std::vector<char> s = DAQM::internal::guidance_pose_sample(7, limit);
+    EXPECT_EQ(std::count(s.begin(), s.end(), 1), 7) << limit;
+  }
+  EXPECT_EQ(DAQM::internal::guidance_pose_sample(7, 1), std::vector<char>({1, 0, 0, 0, 0, 0, 0}));
+
+  // A plane bent into cylinders of radius 1/2 about the y axis in poses 3 and 6
+  // (minimum curvature along y) and about the diagonal in poses 1, 2, 4 and 5,
+  // which pose 5 also stretches 3 x along the diagonal (so that its pulled-back
+  // direction stays the diagonal). Sampled: poses 0, 3 and 6.
+  Mesh mesh = make_plane(24);
+  const Eigen::Vector3d centre(0.5, 0.5, 0.);
+  auto bent = [&](const Eigen::Vector3d& axis, double stretch) {
+    const Eigen::Vector3d across = Eigen::Vector3d::UnitZ().cross(axis);
+    return deformed(mesh, [=](const Eigen::Vector3d& x) {
+      const Eigen::Vector3d p = x + (stretch - 1.) * axis * axis.dot(x - centre);
+      const double u = (p - centre).dot(axis), w = (p - centre).dot(across), R = 0.5;
+      return Eigen::Vector3d(centre + u * axis + R * std::sin(w / R) * across + R * (1. - std::cos(w / R)) * Eigen::Vector3d::UnitZ());
+    });
+  };
+  const Eigen::Vector3d y = Eigen::Vector3d::UnitY(), diagonal = Eigen::Vector3d(1., 1., 0.).normalized();
+  Poses all(mesh), sampled(mesh);
+  for (int i = 1; i <= 6; ++i) {
+    const std::vector<Point> p = bent(i % 3 == 0 ? y : diagonal, i == 5 ? 3. : 1.);
+    all.add_pose(p, "pose " + std::to_string(i));
+    if (i % 3 == 0) sampled.add_pose(p, "pose " + std::to_string(i));
+  }
+  Face_maps maps(mesh);
+  // Saliency 2 / (2 + 1 / (0.05 L)) = 0.12 with L = sqrt 2: counted above 0.05.
+  auto run = [&](const Poses& poses, std::size_t limit) {
+    DAQM::Exact_maximum_combiner combiner;
+    const DAQM::Deformation_metric_report r = DAQM::compute_deformation_metric(
+        mesh, poses, DAQM::Euclidean_metric(), combiner, DAQM::Curvature_guidance(), maps.metric, maps.guidance,
+        DAQM::parameters::guidance_salient_threshold(0.05).guidance_poses(limit));
+    std::vector<DAQM::Guidance_direction> guidance;
+    std::vector<Eigen::Matrix3d> metric;
+    for (Face f : mesh.faces()) { guidance.push_back(maps.guidance[f]); metric.push_back(maps.metric[f]); }
+    return std::make_tuple(r.guided_poses, guidance, metric);
+  };
+  const auto [n_default, g_default, m_default] = run(all, 64);
+  const auto [n3, g3, m3] = run(all, 3);
+  const auto [n_sub, g_sub, m_sub] = run(sampled, 0);
+  EXPECT_EQ(n_default, 7u);
+  EXPECT_EQ(n3, 3u);
+  EXPECT_EQ(n_sub, 3u);
+  std::size_t checked = 0;
+  for (Face f : mesh.faces()) {
+    const std::size_t k = std::size_t(f);
+    // The sample's guidance is that of the sampled poses alone, to the bit.
+    ASSERT_EQ(g3[k].direction, g_sub[k].direction) << "face " << k;
+    ASSERT_EQ(g3[k].weight, g_sub[k].weight) << "face " << k;
+    // The metric still combines every pose: the stretch of pose 5, which the guidance skips.
+    ASSERT_EQ(m3[k], m_default[k]) << "face " << k;
+    const Eigen::Vector3d c = eig(CGAL::centroid(mesh.point(mesh.source(mesh.halfedge(f))), mesh.point(mesh.target(mesh.halfedge(f))),
+                                                 mesh.point(mesh.target(mesh.next(mesh.halfedge(f))))));
+    if ((c - centre).lpNorm<Eigen::Infinity>() > 0.3) continue;  // jet fits near the boundary are one-sided
+    ++checked;
+    EXPECT_GT(diagonal.dot(m3[k] * diagonal), 9. * 0.98) << "face " << k;
+    EXPECT_LT(diagonal.dot(m_sub[k] * diagonal), 1.02) << "face " << k;
+    // 4-RoSy means: {flat, y, y} -> y with weight 2/3; {flat, 4 x diagonal, 2 x y} -> the diagonal, 2/7.
+    auto quarter_turn_cosine = [](const Eigen::Vector3d& d, const Eigen::Vector3d& e) {
+      return std::cos(4. * std::atan2(d.cross(e).z(), d.dot(e)));
+    };
+    EXPECT_GT(quarter_turn_cosine(g3[k].direction, y), 0.99) << "face " << k;
+    EXPECT_NEAR(g3[k].weight, 2. / 3., 0.02) << "face " << k;
+    EXPECT_GT(quarter_turn_cosine(g_default[k].direction, diagonal), 0.99) << "face " << k;
+    EXPECT_NEAR(g_default[k].weight, 2. / 7., 0.02) << "face " << k;
+  }
+  EXPECT_GT(checked, 300u);
+}

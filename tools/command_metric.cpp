@@ -55,7 +55,8 @@ void run_metric(const Metric_options& o, PoseRange& poses, Clock::time_point t0)
   Progress_line progress(!o.quiet);
   const auto np = DAQM::parameters::number_of_threads(o.threads)
                       .progress_callback(DAQM::Progress_callback(std::ref(progress)))
-                      .guidance_salient_threshold(o.salient);
+                      .guidance_salient_threshold(o.salient)
+                      .guidance_poses(o.guidance_poses);
 
   DAQM::Reference_combiner reference;
   DAQM::compute_deformation_metric(mesh, poses, metric, reference, DAQM::No_guidance(), metric_map, guidance_map, np);
@@ -95,6 +96,7 @@ void run_metric(const Metric_options& o, PoseRange& poses, Clock::time_point t0)
     j["anisotropy"] = {{"mean", mean_aniso}, {"median", percentile(aniso, 0.5)}, {"p95", percentile(aniso, 0.95)},
                        {"max", aniso.empty() ? 0. : *std::max_element(aniso.begin(), aniso.end())}};
     j["guided_faces"] = guided;
+    j["guided_poses"] = r.guided_poses;
     j["degenerate_reference_faces"] = r.pose_faces.empty() ? 0 : r.pose_faces[0].degenerate_reference;
     j["filled_faces"] = r.filled_faces;
     j["skipped_contributions"] = r.skipped_contributions;
@@ -115,6 +117,7 @@ void run_metric(const Metric_options& o, PoseRange& poses, Clock::time_point t0)
             << (aniso.empty() ? 0. : *std::max_element(aniso.begin(), aniso.end())) << '\n'
             << std::setw(34) << "skipped face-poses (degen/flip)" << degenerate << " / " << flipped
             << "   degenerate reference faces: " << (r.pose_faces.empty() ? 0 : r.pose_faces[0].degenerate_reference) << '\n'
+            << std::setw(34) << "guided poses" << r.guided_poses << '\n'
             << std::setw(34) << "passes / time" << r.passes << " / " << total_s << " s\n";
   if (!o.out.empty()) std::cout << std::setw(34) << "fields written to" << o.out << '\n';
 }

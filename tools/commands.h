@@ -66,6 +66,7 @@ inline void add_pose_input_options(CLI::App* cmd, Pose_input& o) {
 struct Metric_choices {
   std::string metric = "euclidean", combine = "max", guidance = "curvature";
   double salient = 0.5, uniform_scale = 1., regularization = 1., blend = 0.5;
+  std::size_t guidance_poses = 64;
   bool conservative = false;
 
   CGAL::Deformation_aware_quad_meshing::Any_pose_metric pose_metric() const {
@@ -86,6 +87,10 @@ inline void add_metric_choice_options(CLI::App* cmd, Metric_choices& o) {
   cmd->add_option("--guidance", o.guidance, "Orientation guidance")->capture_default_str()->check(CLI::IsMember(DAQM::Any_guidance::names()));
   cmd->add_option("--salient-threshold", o.salient, "Saliency (curvature or stretch anisotropy, 0..1) above which guidance counts")
       ->capture_default_str()->check(CLI::Range(0., 1.));
+  cmd->add_option("--guidance-poses", o.guidance_poses,
+                  "Most poses the guidance is averaged over, evenly spaced, the first and last included (0 = every pose); "
+                  "the metric combines every pose")
+      ->capture_default_str();
   cmd->add_flag("--conservative", o.conservative, "Scale the approximate maximum so that it dominates every pose metric");
   cmd->add_option("--regularization", o.regularization, "epsilon of the curvature metrics, relative to the mesh scale")->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--uniform-scale", o.uniform_scale, "s of the uniform metric s*I")->capture_default_str()->check(CLI::PositiveNumber);

@@ -26,6 +26,7 @@ auto run_pipeline(const Pipeline_options& o, const Mesh& reference, const PoseRa
           .store_fields(store_fields)
           .crease_angle(o.crease)
           .guidance_salient_threshold(o.salient)
+          .guidance_poses(o.guidance_poses)
           .guidance_weight(o.guidance_weight)
           .quad_cleanup(!o.no_cleanup)
           .relaxation_iterations(o.relax)

@@ -28,7 +28,7 @@ inline void write_report(const std::string& file, const nlohmann::json& report) 
 /// The metric stage's choices as a report's "options" start.
 inline nlohmann::json choices_json(const Metric_choices& o) {
   return {{"metric", o.metric},           {"combine", o.combine},           {"guidance", o.guidance},
-          {"salient_threshold", o.salient}, {"conservative", o.conservative}, {"regularization", o.regularization},
+          {"salient_threshold", o.salient}, {"guidance_poses", o.guidance_poses}, {"conservative", o.conservative}, {"regularization", o.regularization},
           {"uniform_scale", o.uniform_scale}, {"blend", o.blend}};
 }
 

@@ -28,6 +28,7 @@ struct Deformation_metric_report {
   /// Faces without any valid contribution (degenerate in pose 0): their metric
   /// is the average of their neighbours' (breadth first), world tensors.
   std::size_t filled_faces = 0;
+  std::size_t guided_poses = 0;    ///< poses the guidance was averaged over (`guidance_poses`)
   unsigned passes = 0;             ///< passes over the poses the combiner asked for
   double seconds_total = 0.;       ///< wall time of the whole stage
   double seconds_curvature = 0.;   ///< of it, the jet fitting of every pose
@@ -71,6 +72,20 @@ std::size_t fill_missing_metrics(const Domain& d, std::vector<Eigen::Matrix3d>& 
   return filled;
 }
 
+/// The poses the guidance is averaged over: all of them when there are at
+/// most `limit` (or `limit` is 0), else `limit` evenly spaced ones, the first
+/// and the last included. A curvature fit costs about a thousand times the
+/// combining of a pose, so this is what bounds long animations' metric stage;
+/// the combiner still sees every pose, so no pose is undersampled.
+inline std::vector<char> guidance_pose_sample(std::size_t poses, std::size_t limit) {
+  if (limit == 0 || poses <= limit) return std::vector<char>(poses, 1);
+  std::vector<char> guided(poses, 0);
+  if (limit == 1) { guided[0] = 1; return guided; }
+  for (std::size_t k = 0; k < limit; ++k)
+    guided[(k * (poses - 1) + (limit - 1) / 2) / (limit - 1)] = 1;  // round(k (poses - 1) / (limit - 1))
+  return guided;
+}
+
 /// Sees each pose's points (indexed as the domain's vertices) once, as the
 /// metric stage loads it for the combiner.
 using Pose_observer = std::function<void(std::size_t pose, const std::vector<Eigen::Vector3d>& points)>;
@@ -98,6 +113,7 @@ Deformation_metric_report compute_deformation_metric_on(const Triangle_domain<Tr
   const Progress_callback progress = internal::choose(np, internal_np::progress_callback_t{}, Progress_callback());
   const double cache_bytes = internal::choose(np, internal_np::pullback_cache_bytes_t{}, double(256u << 20));
   const double salient = internal::choose(np, internal_np::guidance_salient_threshold_t{}, 0.5);
+  const std::size_t guidance_limit = internal::choose(np, internal_np::guidance_poses_t{}, std::size_t(64));
 
   using Domain = Triangle_domain<TriangleMesh>;
   const std::size_t nf = domain.number_of_faces(), np_ = poses.number_of_poses();
@@ -111,6 +127,8 @@ Deformation_metric_report compute_deformation_metric_on(const Triangle_domain<Tr
   report.vertices = domain.number_of_vertices();
   report.poses = np_;
   report.pose_faces.resize(np_);
+  const std::vector<char> guided = internal::guidance_pose_sample(np_, guidance_limit);
+  if (!no_guidance) report.guided_poses = std::size_t(std::count(guided.begin(), guided.end(), 1));
 
   Rosy_guidance_accumulator rosy;
   rosy.begin(nf);
@@ -131,8 +149,8 @@ Deformation_metric_report compute_deformation_metric_on(const Triangle_domain<Tr
   auto skipped = [](const Tangent_tensor& g) { return std::isnan(g.xx); };
   for (unsigned pass = 0;; ++pass) {
     combiner.begin_pass(pass);
-    const bool guide = pass == 0 && !no_guidance;
     for (std::size_t i = 0; i < np_; ++i) {
+      const bool guide = pass == 0 && !no_guidance && guided[i];
       const bool combine = combiner.uses_pose(i, pass);
       if (!combine && !guide) continue;
       if (cache_filled) {
@@ -145,7 +163,8 @@ Deformation_metric_report compute_deformation_metric_on(const Triangle_domain<Tr
       }
       poses.visit_pose(i, [&](const auto& pose_vpm) { pose.load(pose_vpm, threads); });
       if (observe && combine && pass == 0) observe(i, pose.points());
-      if (need_curvature) {
+      const bool fit = metric.requires_curvature || (guide && guidance.requires_curvature);
+      if (fit) {
         const auto t0 = Clock::now();
         fitter->fit(pose.points(), pose.vertex_normals(), curvatures, threads);
         report.seconds_curvature += std::chrono::duration<double>(Clock::now() - t0).count();
@@ -174,7 +193,7 @@ Deformation_metric_report compute_deformation_metric_on(const Triangle_domain<Tr
           } else {
             data.face = f;
             pose.jacobian(f, data.frame, data.jacobian);
-            if (need_curvature) data.shape_operator = internal::face_shape_operator(curvatures, domain.triangles[f], data.frame);
+            if (fit) data.shape_operator = internal::face_shape_operator(curvatures, domain.triangles[f], data.frame);
             g = pullback(metric(data), data.jacobian);
             if constexpr (!no_guidance)
               if (guide) {
@@ -275,6 +294,10 @@ Deformation_metric_report compute_deformation_metric_on(const Triangle_domain<Tr
 ///     where its saliency (the length `guidance` returns, in [0, 1)) exceeds it, and then with
 ///     weight 1; the face weight is the length of the 4-RoSy mean over all poses, in [0, 1]
 ///     (poses that disagree or are not salient lower it) \cgalParamNEnd
+///   \cgalParamNBegin{guidance_poses} 64: the guidance is averaged over at most this many poses,
+///     evenly spaced, the first and the last included (0 = every pose). The metric combines every
+///     pose regardless; only a curvature guidance fits curvatures for its poses alone, and the
+///     fit is what makes the metric stage of a long animation slow \cgalParamNEnd
 /// \cgalNamedParamsEnd
 template <typename TriangleMesh, typename PoseRange, typename PoseMetric, typename ExtremalCombiner,
           typename OrientationGuidance, typename FaceMetricMap, typename FaceGuidanceMap,

@@ -21,7 +21,7 @@ using Progress_callback = std::function<void(const std::string&, double)>;
   X(pullback_cache_bytes) X(guidance_weight) X(boundary_alignment) X(pose_metric) X(extremal_combiner)    \
   X(orientation_guidance) X(number_of_output_faces) X(quad_dominant) X(face_count_tolerance)              \
   X(hausdorff_error_bound) X(maximum_embedding_distance) X(store_vertex_distances) X(crease_angle)       \
-  X(store_fields) X(quad_cleanup) X(relaxation_iterations)
+  X(store_fields) X(quad_cleanup) X(relaxation_iterations) X(guidance_poses)
 
 namespace internal_np {
 #define DAQM_PARAMETER_TAG(name) struct name##_t {};
@@ -96,6 +96,8 @@ DAQM_PARAMETER_FUNCTION(jet_fitting_rings)
 DAQM_PARAMETER_FUNCTION(progress_callback)
 /// Saliency (in [0, 1)) above which a pose's guidance direction counts (default 0.5).
 DAQM_PARAMETER_FUNCTION(guidance_salient_threshold)
+/// Most poses the guidance is averaged over, evenly spaced (default 64; 0 = every pose).
+DAQM_PARAMETER_FUNCTION(guidance_poses)
 /// Memory budget (bytes, double) for replaying pulled-back metrics across passes (default 256 MiB; 0 = always re-stream).
 DAQM_PARAMETER_FUNCTION(pullback_cache_bytes)
 /// Weight of the guidance alignment term of the cross field relative to smoothness (default 1).

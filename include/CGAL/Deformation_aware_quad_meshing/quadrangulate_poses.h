@@ -138,6 +138,7 @@ Quad_embedding<TriangleMesh> embed_on_sheets(
 ///   \cgalParamNBegin{crease_angle} dihedral angle in degrees above which an edge is a crease the quads keep,
 ///     default 0 (none) \cgalParamNEnd
 ///   \cgalParamNBegin{guidance_salient_threshold} as for `compute_deformation_metric()`, default 0.5 \cgalParamNEnd
+///   \cgalParamNBegin{guidance_poses} as for `compute_deformation_metric()`, default 64 \cgalParamNEnd
 ///   \cgalParamNBegin{jet_fitting_rings} as for `compute_deformation_metric()`, default 2 \cgalParamNEnd
 ///   \cgalParamNBegin{pullback_cache_bytes} as for `compute_deformation_metric()`, default 256 MiB \cgalParamNEnd
 ///   \cgalParamNBegin{number_of_iterations} as for `compute_cross_field()`, default 20 \cgalParamNEnd
