@@ -313,4 +313,16 @@ TEST(Guidance, LongAnimationsAreGuidedByEvenlySpacedPosesAndCombinedInEveryPose)
     EXPECT_NEAR(g_default[k].weight, 2. / 7., 0.02) << "face " << k;
   }
   EXPECT_GT(checked, 300u);
+  // No guidance, at compile time or chosen by name, guides by no pose, alike.
+  DAQM::Exact_maximum_combiner combiner;
+  EXPECT_EQ(DAQM::compute_deformation_metric(mesh, all, DAQM::Euclidean_metric(), combiner, DAQM::No_guidance(), maps.metric,
+                                             maps.guidance).guided_poses, 0u);
+  std::vector<DAQM::Guidance_direction> none;
+  for (Face f : mesh.faces()) none.push_back(maps.guidance[f]);
+  EXPECT_EQ(DAQM::compute_deformation_metric(mesh, all, DAQM::Euclidean_metric(), combiner, DAQM::Any_guidance("none"),
+                                             maps.metric, maps.guidance).guided_poses, 0u);
+  for (Face f : mesh.faces()) {
+    ASSERT_EQ(maps.guidance[f].weight, 0.);
+    ASSERT_EQ(maps.guidance[f].direction, none[std::size_t(f)].direction);
+  }
 }

@@ -46,6 +46,19 @@ struct is_no_guidance : std::false_type {};
 template <typename G>
 struct is_no_guidance<G, std::enable_if_t<G::is_none>> : std::true_type {};
 
+template <typename G, typename = void>
+struct selects_guidance_at_run_time : std::false_type {};
+template <typename G>
+struct selects_guidance_at_run_time<G, std::void_t<decltype(std::declval<const G&>().selects_none())>> : std::true_type {};
+
+/// No guidance, known at compile time or chosen at run time (`Any_guidance("none")`).
+template <typename G>
+bool guides_nothing(const G& g) {
+  if constexpr (is_no_guidance<G>::value) return true;
+  else if constexpr (selects_guidance_at_run_time<G>::value) return g.selects_none();
+  else return false;
+}
+
 /// Faces that received no contribution take the average world tensor of their
 /// already-known neighbours, ring by ring; returns how many were filled.
 template <typename Domain>
@@ -127,8 +140,11 @@ Deformation_metric_report compute_deformation_metric_on(const Triangle_domain<Tr
   report.vertices = domain.number_of_vertices();
   report.poses = np_;
   report.pose_faces.resize(np_);
-  const std::vector<char> guided = internal::guidance_pose_sample(np_, guidance_limit);
-  if (!no_guidance) report.guided_poses = std::size_t(std::count(guided.begin(), guided.end(), 1));
+  // A guidance of none chosen at run time adds nothing either: the result is
+  // the same (weight 0 along the frame's first axis), and the report says so.
+  std::vector<char> guided = internal::guidance_pose_sample(np_, guidance_limit);
+  if (internal::guides_nothing(guidance)) guided.assign(np_, 0);
+  report.guided_poses = std::size_t(std::count(guided.begin(), guided.end(), 1));
 
   Rosy_guidance_accumulator rosy;
   rosy.begin(nf);

@@ -71,6 +71,8 @@ struct Any_guidance : internal::Variant_holder<std::variant<No_guidance, Curvatu
   }
   /// Whether the chosen guidance reads the shape operator.
   bool requires_curvature = false;
+  /// Whether `none` was chosen: the driver then guides by no pose.
+  bool selects_none() const { return std::holds_alternative<No_guidance>(v); }
   /// The guidance called `name`; throws `std::invalid_argument` naming the choices for any other name.
   explicit Any_guidance(const std::string& name) {
     if (name == "none") v = No_guidance();
