@@ -166,7 +166,7 @@ Deformation_metric_report compute_deformation_metric_on(const Triangle_domain<Tr
   for (unsigned pass = 0;; ++pass) {
     combiner.begin_pass(pass);
     for (std::size_t i = 0; i < np_; ++i) {
-      const bool guide = pass == 0 && !no_guidance && guided[i];
+      const bool guide = pass == 0 && guided[i];  // `guided` is all 0 without a guidance
       const bool combine = combiner.uses_pose(i, pass);
       if (!combine && !guide) continue;
       if (cache_filled) {
