@@ -84,6 +84,43 @@ TEST(Evaluation, CornerAnglesAndScaledJacobiansOfGrids) {
   EXPECT_LT(DAQM::quad_shape_statistics(bad, bad.points()).scaled_jacobian_min, 0.);
 }
 
+TEST(Evaluation, FoldedAndPoorQuadsAreCountedAndNamed) {
+  // A 4 x 4 grid of the unit square whose middle vertex is pushed past the
+  // centre of the quad below and left of it: that quad becomes concave, the
+  // ones around it are sheared. The counts and the order are checked against
+  // the definition, computed here.
+  Mesh grid = make_quad_grid(4);
+  grid.point(Vertex(2 * 5 + 2)) = Point(0.3, 0.3, 0.);
+  const DAQM::Quad_shape_statistics s = DAQM::quad_shape_statistics(grid, grid.points());
+  std::size_t folded = 0, poor = 0;
+  std::vector<std::pair<double, std::size_t>> by_jacobian;
+  std::size_t index = 0;
+  for (auto f : grid.faces()) {
+    std::vector<Eigen::Vector3d> p;
+    for (auto w : CGAL::vertices_around_face(grid.halfedge(f), grid)) p.push_back(DAQM::internal::to_eigen(grid.point(w)));
+    const Eigen::Vector3d n = (p[2] - p[0]).cross(p[3] - p[1]).normalized();
+    double j = 1.;
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector3d a = p[(k + 1) % 4] - p[k], b = p[(k + 3) % 4] - p[k];
+      j = std::min(j, a.cross(b).dot(n) / (a.norm() * b.norm()));
+    }
+    folded += j <= 0.;
+    poor += j < 0.2;
+    by_jacobian.push_back({j, index++});
+  }
+  std::sort(by_jacobian.begin(), by_jacobian.end());
+  ASSERT_GT(folded, 0u);  // the case must show the count, not a grid of good quads
+  EXPECT_EQ(s.folded_quads, folded);
+  EXPECT_EQ(s.poor_quads, poor);
+  EXPECT_GE(s.poor_quads, s.folded_quads);
+  ASSERT_EQ(s.worst_quads.size(), 16u);  // at most 32 listed, here every quad
+  for (std::size_t k = 0; k < 16; ++k) EXPECT_EQ(s.worst_quads[k], by_jacobian[k].second) << k;
+  EXPECT_DOUBLE_EQ(s.scaled_jacobian_min, by_jacobian.front().first);
+  const DAQM::Quad_shape_statistics good = DAQM::quad_shape_statistics(make_quad_grid(4), make_quad_grid(4).points());
+  EXPECT_EQ(good.folded_quads, 0u);
+  EXPECT_EQ(good.poor_quads, 0u);
+}
+
 TEST(Evaluation, CountsFollowTheDocumentedIrregularRule) {
   const DAQM::Mesh_element_counts c = DAQM::count_mesh_elements(make_quad_grid(4));
   EXPECT_EQ(c.faces, 16u);

@@ -6,6 +6,8 @@
 #include <CGAL/Deformation_aware_quad_meshing/internal/quad_cleanup.h>
 #include <CGAL/Deformation_aware_quad_meshing/quadrangulate_poses.h>
 
+#include <set>
+
 using namespace daqm_test;
 
 namespace {
@@ -43,6 +45,13 @@ const Cleanup::Projection onto_plane = [](const Eigen::Vector3d& p, std::uint32_
   on = Eigen::Vector3d(p.x(), p.y(), 0.);
   n = Eigen::Vector3d::UnitZ();
 };
+
+/// Every vertex on a face of the surface (the plane has one, 0): the
+/// untangling moves only vertices that know theirs, as the pipeline's do.
+Work_mesh on_surface(Work_mesh m) {
+  m.add_property_map<Work_mesh::Vertex_index, std::uint32_t>("v:face", 0);
+  return m;
+}
 
 std::size_t irregular_interior(const Work_mesh& m) {
   std::size_t k = 0;
@@ -112,6 +121,76 @@ TEST(QuadCleanup, TurnsBackARotatedEdge) {
   EXPECT_EQ(irregular_interior(out), 0u);
   EXPECT_EQ(out.number_of_faces(), in.number_of_faces());
   EXPECT_EQ(euler(out), euler(in));
+}
+
+TEST(QuadCleanup, UntanglingRaisesConcaveQuadsAboveTheThreshold) {
+  // Two interior vertices of a planar grid pushed across their neighbours'
+  // diagonals: quads concave against their own diagonals, which the
+  // relaxation's fan-normal test does not see.
+  Grid g(6);
+  g.points[g.id(2, 2)] = Eigen::Vector3d(1.25, 1.2, 0.);
+  g.points[g.id(4, 3)] = Eigen::Vector3d(4.85, 3.9, 0.);
+  const Work_mesh in = on_surface(g.mesh());
+  const DAQM::Quad_shape_statistics before = DAQM::quad_shape_statistics(in, in.points());
+  ASSERT_GE(before.folded_quads, 2u);
+  DAQM::Quad_cleanup_report kept, untangled;
+  const Work_mesh same = Cleanup(in, onto_plane).run(0, kept, false);
+  EXPECT_EQ(DAQM::quad_shape_statistics(same, same.points()).folded_quads, before.folded_quads);
+  const Work_mesh out = Cleanup(in, onto_plane).untangling(0.2).run(0, untangled, false);
+  const DAQM::Quad_shape_statistics after = DAQM::quad_shape_statistics(out, out.points());
+  EXPECT_EQ(after.folded_quads, 0u);
+  EXPECT_EQ(after.poor_quads, 0u);
+  EXPECT_GE(after.scaled_jacobian_min, 0.2);
+  // Only corners of the quads that were poor move.
+  std::set<std::size_t> corners;
+  for (const Quad& q : g.quads) {
+    std::vector<Eigen::Vector3d> p;
+    for (std::uint32_t v : q) p.push_back(g.points[v]);
+    double j = 1.;
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector3d a = p[(k + 1) % 4] - p[k], b = p[(k + 3) % 4] - p[k];
+      j = std::min(j, a.cross(b).z() / (a.norm() * b.norm()));
+    }
+    if (j < 0.2) corners.insert(q.begin(), q.end());
+  }
+  ASSERT_EQ(out.number_of_vertices(), in.number_of_vertices());
+  std::size_t moved = 0;
+  for (auto v : out.vertices())
+    if (out.point(v) != in.point(v)) {
+      ++moved;
+      EXPECT_TRUE(corners.count(std::size_t(v))) << std::size_t(v);
+    }
+  EXPECT_EQ(untangled.untangled_vertices, moved);
+  EXPECT_GE(moved, 2u);
+}
+
+TEST(QuadCleanup, UntanglingRaisesTheQuadsInEveryPoseGiven) {
+  // A vertex pushed along a diagonal: its quads are fine in pose 0 (scaled
+  // Jacobians above 0.5) but pose 1, the plane squashed ten times along y,
+  // flattens their slanted corners below 0.2. Untangled in pose 0 alone
+  // nothing moves; with pose 1 given, every quad ends above 0.2 in both.
+  Grid g(6);
+  g.points[g.id(3, 3)] = Eigen::Vector3d(3.35, 3.35, 0.);
+  const Work_mesh in = on_surface(g.mesh());
+  const Cleanup::Pose_position squashed = [](std::size_t pose, const Eigen::Vector3d& p, std::uint32_t) {
+    EXPECT_EQ(pose, 1u);
+    return Eigen::Vector3d(p.x(), 0.1 * p.y(), 0.);
+  };
+  auto in_pose_1 = [](Work_mesh m) {
+    for (auto v : m.vertices()) m.point(v) = Work_mesh::Point(m.point(v).x(), 0.1 * m.point(v).y(), 0.);
+    return m;
+  };
+  const Work_mesh squashed_in = in_pose_1(in);
+  ASSERT_GT(DAQM::quad_shape_statistics(in, in.points()).scaled_jacobian_min, 0.5);
+  ASSERT_GT(DAQM::quad_shape_statistics(squashed_in, squashed_in.points()).poor_quads, 0u);
+  DAQM::Quad_cleanup_report pose_0, both;
+  const Work_mesh alone = Cleanup(in, onto_plane).untangling(0.2).run(0, pose_0, false);
+  EXPECT_EQ(pose_0.untangled_vertices, 0u);
+  const Work_mesh out = Cleanup(in, onto_plane).untangling(0.2, 2, squashed).run(0, both, false);
+  EXPECT_GE(both.untangled_vertices, 1u);
+  const Work_mesh squashed_out = in_pose_1(out);
+  EXPECT_GE(DAQM::quad_shape_statistics(out, out.points()).scaled_jacobian_min, 0.2);
+  EXPECT_GE(DAQM::quad_shape_statistics(squashed_out, squashed_out.points()).scaled_jacobian_min, 0.2);
 }
 
 TEST(QuadCleanup, FixedBoundaryAndTopologyOnSharedSets) {

@@ -50,6 +50,9 @@ inline nlohmann::json counts_json(const CGAL::Deformation_aware_quad_meshing::Me
 inline nlohmann::json measures_json(const CGAL::Deformation_aware_quad_meshing::Pose_evaluation& p) {
   nlohmann::json j;
   for (const auto& [name, value] : CGAL::Deformation_aware_quad_meshing::named_measures(p)) j[name] = value;
+  j["folded_quads"] = p.shape.folded_quads;  // counts as integers, not as the measures' doubles
+  j["quads_below_0_2"] = p.shape.poor_quads;
+  j["worst_quads"] = p.shape.worst_quads;
   return j;
 }
 
@@ -74,6 +77,7 @@ inline void add_evaluation(nlohmann::json& report, const CGAL::Deformation_aware
   report["poses"] = poses;
   report["worst"] = measures_json(e.worst);
   report["worst"]["hausdorff_pose"] = e.worst_hausdorff_pose;
+  report["worst"]["shape_pose"] = e.worst_shape_pose;
   report["evaluation"] = {{"bounding_box_diagonal", e.bounding_box_diagonal},
                           {"embedding_distance", e.embedding_distance},
                           {"hausdorff_error_bound", e.worst.distance.error_bound},
@@ -98,12 +102,12 @@ inline void write_evaluation_csv(const std::string& file, const CGAL::Deformatio
 /// The per-pose table a user reads first.
 inline void print_evaluation(std::ostream& out, const CGAL::Deformation_aware_quad_meshing::Quad_mesh_evaluation& e) {
   char line[160];
-  out << "pose  hausdorff/diag  mean/diag   angle dev mean / p95 (deg)  min angle  scaled jacobian min / p5\n";
+  out << "pose  hausdorff/diag  mean/diag   angle dev mean / p95 (deg)  min angle  scaled jacobian min / p5  folded  < 0.2\n";
   auto row = [&](const std::string& label, const CGAL::Deformation_aware_quad_meshing::Pose_evaluation& p) {
-    std::snprintf(line, sizeof line, "%-5s %14.3e  %9.3e   %8.2f / %-8.2f            %7.2f    %7.3f / %.3f\n", label.c_str(),
-                  p.hausdorff_relative, p.mean_distance_relative, p.shape.corner_angle_deviation_mean_deg,
+    std::snprintf(line, sizeof line, "%-5s %14.3e  %9.3e   %8.2f / %-8.2f            %7.2f    %7.3f / %-5.3f        %6zu  %5zu\n",
+                  label.c_str(), p.hausdorff_relative, p.mean_distance_relative, p.shape.corner_angle_deviation_mean_deg,
                   p.shape.corner_angle_deviation_p95_deg, p.shape.min_angle_deg, p.shape.scaled_jacobian_min,
-                  p.shape.scaled_jacobian_p5);
+                  p.shape.scaled_jacobian_p5, p.shape.folded_quads, p.shape.poor_quads);
     out << line;
   };
   for (const auto& p : e.poses) row(std::to_string(p.index), p);

@@ -49,7 +49,9 @@ inline std::vector<std::pair<const char*, double>> named_measures(const Pose_eva
           {"min_angle_deg", p.shape.min_angle_deg},
           {"max_angle_deg", p.shape.max_angle_deg},
           {"scaled_jacobian_min", p.shape.scaled_jacobian_min},
-          {"scaled_jacobian_p5", p.shape.scaled_jacobian_p5}};
+          {"scaled_jacobian_p5", p.shape.scaled_jacobian_p5},
+          {"folded_quads", double(p.shape.folded_quads)},
+          {"quads_below_0_2", double(p.shape.poor_quads)}};
 }
 
 /// \ingroup PkgDAQMRef
@@ -62,9 +64,12 @@ struct Quad_mesh_evaluation {
   double embedding_distance = 0.;
   std::vector<Pose_evaluation> poses;  ///< one per pose, in order
   /// The worst value of each measure over the poses (largest distances and
-  /// angle deviations, smallest angles and scaled Jacobians, largest angle).
+  /// angle deviations, smallest angles and scaled Jacobians, largest angle,
+  /// most folded and poor quads); its `shape.worst_quads` are those of
+  /// `worst_shape_pose`.
   Pose_evaluation worst;
   std::size_t worst_hausdorff_pose = 0;  ///< the pose of the largest relative Hausdorff distance
+  std::size_t worst_shape_pose = 0;      ///< the pose with the most folded quads, then the most below 0.2
 };
 
 namespace internal {
@@ -92,6 +97,8 @@ inline void keep_worst(Pose_evaluation& w, const Pose_evaluation& p, bool first)
   up(w.shape.max_angle_deg, p.shape.max_angle_deg);
   down(w.shape.scaled_jacobian_min, p.shape.scaled_jacobian_min);
   down(w.shape.scaled_jacobian_p5, p.shape.scaled_jacobian_p5);
+  w.shape.folded_quads = first ? p.shape.folded_quads : std::max(w.shape.folded_quads, p.shape.folded_quads);
+  w.shape.poor_quads = first ? p.shape.poor_quads : std::max(w.shape.poor_quads, p.shape.poor_quads);
 }
 
 } // namespace internal
@@ -201,7 +208,11 @@ Quad_mesh_evaluation evaluate_quad_mesh(const TriangleMesh& reference_mesh, cons
     internal::keep_worst(result.worst, result.poses[i], i == 0);
     if (result.poses[i].distance.hausdorff > result.poses[result.worst_hausdorff_pose].distance.hausdorff)
       result.worst_hausdorff_pose = i;
+    const Quad_shape_statistics &s = result.poses[i].shape, &w = result.poses[result.worst_shape_pose].shape;
+    if (s.folded_quads > w.folded_quads || (s.folded_quads == w.folded_quads && s.poor_quads > w.poor_quads))
+      result.worst_shape_pose = i;
   }
+  result.worst.shape.worst_quads = result.poses[result.worst_shape_pose].shape.worst_quads;
   return result;
 }
 

@@ -92,6 +92,11 @@ struct Quad_shape_statistics {
   double max_angle_deg = 0.;        ///< largest corner angle
   double scaled_jacobian_min = 0.;  ///< smallest scaled Jacobian over quads
   double scaled_jacobian_p5 = 0.;   ///< its 5th percentile over quads
+  std::size_t folded_quads = 0;     ///< quads with a scaled Jacobian of 0 or less (concave, folded or degenerate)
+  std::size_t poor_quads = 0;       ///< quads with a scaled Jacobian below 0.2 (the folded ones included)
+  /// The quads of the smallest scaled Jacobians, worst first (at most 32):
+  /// indices in the mesh's face order, counting its quads only.
+  std::vector<std::size_t> worst_quads;
 };
 
 namespace internal {
@@ -150,7 +155,16 @@ Quad_shape_statistics quad_shape_statistics(const PolygonMesh& mesh, VertexPoint
   s.corner_angle_deviation_p95_deg = internal::percentile(deviation, 0.95);
   s.min_angle_deg = min_angle;
   s.max_angle_deg = max_angle;
-  s.scaled_jacobian_min = *std::min_element(jacobian.begin(), jacobian.end());
+  std::vector<std::size_t> order(jacobian.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  const std::size_t listed = std::min<std::size_t>(32, order.size());
+  std::partial_sort(order.begin(), order.begin() + std::ptrdiff_t(listed), order.end(), [&](std::size_t a, std::size_t b) {
+    return jacobian[a] != jacobian[b] ? jacobian[a] < jacobian[b] : a < b;
+  });
+  s.worst_quads.assign(order.begin(), order.begin() + std::ptrdiff_t(listed));
+  s.folded_quads = std::size_t(std::count_if(jacobian.begin(), jacobian.end(), [](double j) { return j <= 0.; }));
+  s.poor_quads = std::size_t(std::count_if(jacobian.begin(), jacobian.end(), [](double j) { return j < 0.2; }));
+  s.scaled_jacobian_min = jacobian[order.front()];
   s.scaled_jacobian_p5 = internal::percentile(jacobian, 0.05);
   return s;
 }

@@ -187,14 +187,20 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   // The boundary in the poses combined, for the boundary chords below.
   std::vector<std::uint32_t> boundary_vertices = internal::Boundary_chords::boundary_vertices(domain);
   std::vector<std::vector<Eigen::Vector3d>> boundary_poses;
-  const internal::Pose_observer observe = [&](std::size_t, const std::vector<Eigen::Vector3d>& points) {
-    boundary_poses.push_back(internal::Boundary_chords::positions_of(boundary_vertices, points));
+  // The poses the combiner takes, up to 64 evenly spaced, for the untangling
+  // of the quads in every pose at the end (a static mesh: pose 0 only).
+  const std::vector<char> untangled = internal::guidance_pose_sample(poses.number_of_poses(), 64);
+  std::vector<std::vector<Eigen::Vector3d>> untangled_poses;
+  const internal::Pose_observer observe = [&](std::size_t i, const std::vector<Eigen::Vector3d>& points) {
+    if (!boundary_vertices.empty())
+      boundary_poses.push_back(internal::Boundary_chords::positions_of(boundary_vertices, points));
+    if (i > 0 && i < untangled.size() && untangled[i]) untangled_poses.push_back(points);
   };
   report.metric = [&] {
     // The combiner's state is needed in this stage only (34 MB at 844k triangles for the maximum).
     auto combiner = internal::choose(np, internal_np::extremal_combiner_t{}, Approximate_maximum_combiner());
     return internal::compute_deformation_metric_on(domain, poses, metric, combiner, guidance, metric_of, guidance_of,
-                                                   np, boundary_vertices.empty() ? internal::Pose_observer() : observe);
+                                                   np, observe);
   }();
   report.seconds_metric = seconds(t0);
 
@@ -408,6 +414,14 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     // edge (protrusions of a cell or two: Quad_cleanup::capture).
     Quad_cleanup_report relaxed;
     feature_radius = best_feature_radius;
+    const internal::Quad_cleanup::Pose_position pose_position = [&](std::size_t k, const Eigen::Vector3d& p,
+                                                                    std::uint32_t face) {
+      const std::array<std::uint32_t, 3>& t = surface.triangles[face];
+      const Eigen::Vector3d w = internal::closest_on_triangle(p, surface.reference_points[t[0]], surface.reference_points[t[1]],
+                                                              surface.reference_points[t[2]]).barycentric;
+      const std::vector<Eigen::Vector3d>& pose = untangled_poses[k - 1];
+      return Eigen::Vector3d(w[0] * pose[t[0]] + w[1] * pose[t[1]] + w[2] * pose[t[2]]);
+    };
     std::vector<internal::Quad_cleanup::Surface_point> reference_vertices;
     for (std::size_t v = 0; v < surface.number_of_vertices(); ++v)
       if (surface.vertex_face_offsets[v] < surface.vertex_face_offsets[v + 1])
@@ -415,9 +429,11 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     best = internal::Quad_cleanup(best, project)
                .capturing(std::move(reference_vertices), 0.5, field_options.threads)
                .sliding_on_boundary(slide)
+               .untangling(0.2, untangled_poses.size() + 1, pose_position)
                .run(relaxation, relaxed, false);
     report.cleanup.captured_points = relaxed.captured_points;
     report.cleanup.relaxed_vertices = relaxed.relaxed_vertices;
+    report.cleanup.untangled_vertices = relaxed.untangled_vertices;
     report.cleanup.slid_boundary_vertices = relaxed.slid_boundary_vertices;
     report.cleanup.reverted = report.cleanup.reverted || relaxed.reverted;
   }

@@ -3,6 +3,7 @@
 #define CGAL_DEFORMATION_AWARE_QUAD_MESHING_INTERNAL_QUAD_CLEANUP_H
 
 #include <CGAL/Deformation_aware_quad_meshing/internal/parallel.h>
+#include <CGAL/Deformation_aware_quad_meshing/internal/sheet_projection.h>
 #include <CGAL/Deformation_aware_quad_meshing/rosy_field.h>
 
 #include <CGAL/AABB_traits.h>
@@ -37,6 +38,7 @@ struct Quad_cleanup_report {
   std::size_t captured_points = 0;     ///< vertices moved onto surface points the quads missed (protrusions)
   std::size_t settled_vertices = 0;    ///< vertices moved by projecting them again (onto sharp edges and corners)
   std::size_t slid_boundary_vertices = 0;  ///< boundary vertices slid along the boundary (edges evened out)
+  std::size_t untangled_vertices = 0;  ///< vertices moved to raise the worst quad around them (`untangling`)
   long valence_energy_before = 0, valence_energy_after = 0;  ///< sum of (valence - 4)^2, interior vertices
   bool reverted = false;               ///< the result failed the topology check: the input was kept
 };
@@ -92,6 +94,18 @@ public:
     return *this;
   }
 
+  /// Where a point of the reference surface (on `face`) is in pose `pose`.
+  using Pose_position = std::function<Eigen::Vector3d(std::size_t pose, const Eigen::Vector3d& point, std::uint32_t face)>;
+  /// `run()` ends by moving the free vertices of quads whose scaled Jacobian
+  /// (as the evaluation measures it) is below `threshold`, in pose 0 or in
+  /// any of poses 1 to `poses` - 1 given by `at` (see `untangle()`).
+  Quad_cleanup& untangling(double threshold, std::size_t poses = 1, Pose_position at = {}) {
+    m_untangle_below = threshold;
+    m_pose_count = at ? poses : 1;
+    m_pose_at = std::move(at);
+    return *this;
+  }
+
   /// The changes of connectivity (unless `change_connectivity` is false),
   /// then `relaxation_iterations` relaxation steps.
   Mesh run(int relaxation_iterations, Quad_cleanup_report& report, bool change_connectivity = true) {
@@ -127,11 +141,18 @@ public:
     report.valence_energy_after = valence_energy();
     report.slid_boundary_vertices = slide_boundary(4 * relaxation_iterations);
     report.relaxed_vertices = relax(relaxation_iterations);
+    // Untangled before the capture, which then keeps the quads as good (in
+    // every pose untangled), and again around the vertices it did not move:
+    // a captured vertex stays on its protrusion.
+    begin_untangling();
+    untangle();
     for (int pass = 0; pass < 3; ++pass) {  // points still far once their vertex moved take another one
       const std::size_t moved = capture();
       report.captured_points += moved;
       if (moved == 0) break;
     }
+    untangle();
+    report.untangled_vertices = end_untangling();
     Mesh out;
     if (!write_output(out)) {
       report = Quad_cleanup_report{};
@@ -179,6 +200,14 @@ private:
   std::vector<Surface_point> m_capture;
   double m_capture_distance = 0.;
   int m_threads = 1;
+  double m_untangle_below = -2.;  // below every scaled Jacobian: no untangling
+  std::size_t m_pose_count = 1;
+  Pose_position m_pose_at;
+  std::vector<std::vector<Eigen::Vector3d>> m_pose_point;  // [pose - 1][vertex], while untangling
+  std::vector<Eigen::Vector3d> m_untangle_start;
+  std::vector<double> m_pose_mean_edge;
+  std::vector<std::vector<std::pair<std::uint32_t, double>>> m_watched;  // per quad: surface points nearest to it, their distance
+  std::vector<char> m_captured;  // moved onto a protrusion by capture(): stays there
 
   bool read_input() {
     for (auto f : m_input.faces())
@@ -380,7 +409,7 @@ private:
   /// The surface a change removes (a vertex, an edge's midpoint) must stay
   /// within half an edge of the new quads: a doublet or a collapse at the tip
   /// of an ear would cut the tip off.
-  bool keeps_shape(const Eigen::Vector3d& removed, const std::vector<Quad>& quads) const {
+  bool keeps_shape(const Eigen::Vector3d& removed, const std::vector<Quad>& quads, double within = 0.5) const {
     using K = Kernel;
     const K::Point_3 r(removed.x(), removed.y(), removed.z());
     double best = std::numeric_limits<double>::infinity();
@@ -391,7 +420,7 @@ private:
         for (const K::Triangle_3& t : {t0, t1})
           if (!t.is_degenerate()) best = std::min(best, CGAL::squared_distance(r, t));
       }
-    return best <= 0.25 * m_mean_edge * m_mean_edge;
+    return best <= within * within * m_mean_edge * m_mean_edge;
   }
   using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
   Kernel::Point_3 point(std::uint32_t v) const { return {m_point[v].x(), m_point[v].y(), m_point[v].z()}; }
@@ -766,32 +795,9 @@ private:
   /// 1.07 %, 0.78; cube, cylinder unchanged (nothing that far).
   std::size_t capture() {
     if (m_capture.empty() || !(m_mean_edge > 0.)) return 0;
-    using K = Kernel;
-    using Triangles = std::vector<K::Triangle_3>;
-    using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_triangle_primitive<K, Triangles::const_iterator>>>;
-    Triangles triangles;
-    std::vector<std::uint32_t> quad_of;
-    for (std::uint32_t f = 0; f < m_face.size(); ++f) {
-      if (!m_face_alive[f]) continue;
-      const Quad& q = m_face[f];
-      for (const K::Triangle_3& t : {K::Triangle_3(point(q[0]), point(q[1]), point(q[2])), K::Triangle_3(point(q[0]), point(q[2]), point(q[3]))})
-        if (!t.is_degenerate()) { triangles.push_back(t); quad_of.push_back(f); }
-    }
-    if (triangles.empty()) return 0;
-    Tree tree(triangles.cbegin(), triangles.cend());
-    tree.build();
-    tree.accelerate_distance_queries();
-    std::vector<double> distance(m_capture.size());
-    std::vector<std::uint32_t> nearest_quad(m_capture.size());
-    with_threads(m_threads, [&] {
-      parallel_for_each_index(m_capture.size(), m_threads, [&](std::size_t i) {
-        const Eigen::Vector3d& p = m_capture[i].point;
-        const K::Point_3 x(p.x(), p.y(), p.z());
-        const auto hit = tree.closest_point_and_primitive(x);
-        distance[i] = std::sqrt(CGAL::squared_distance(x, hit.first));
-        nearest_quad[i] = quad_of[std::size_t(hit.second - triangles.cbegin())];
-      });
-    });
+    std::vector<double> distance;
+    std::vector<std::uint32_t> nearest_quad;
+    if (!nearest_quads(distance, nearest_quad)) return 0;
     std::vector<std::uint32_t> order;
     for (std::uint32_t i = 0; i < m_capture.size(); ++i)
       if (distance[i] > m_capture_distance * m_mean_edge) order.push_back(i);
@@ -805,12 +811,268 @@ private:
       std::uint32_t w = none;
       for (std::uint32_t v : m_face[nearest_quad[i]])
         if (!m_fixed[v] && !stays[v] && (w == none || (m_point[v] - p).norm() < (m_point[w] - p).norm())) w = v;
-      if (w == none || (m_point[w] - p).norm() > 1.5 * m_mean_edge || !move_if_square(w, p, 0.3)) continue;
-      m_surface_face[w] = m_capture[i].face;
+      if (w == none || (m_point[w] - p).norm() > 1.5 * m_mean_edge) continue;
+      const Eigen::Vector3d was = m_point[w];
+      const std::uint32_t was_face = m_surface_face[w];
+      const std::vector<double> before = jacobians_around(w);
+      if (!move_if_square(w, p, 0.3)) continue;
+      place(w, p, m_capture[i].face);
+      if (untangling() && jacobians_around(w).front() < std::min(m_untangle_below, before.front())) {
+        place(w, was, was_face);
+        continue;
+      }
+      m_captured[w] = 1;
       stays[w] = 1;
       ++moved;
     }
     return moved;
+  }
+
+  /// Scaled Jacobian of a quad as `quad_shape_statistics()` measures it: its
+  /// corners against the normal of its diagonals (-1 where they are
+  /// parallel). Moving one vertex cannot turn a convex quad over whole (the
+  /// triangle of the other three keeps its side), so this test alone, with
+  /// no surface normal, keeps the moves from folding a quad.
+  template <typename Points>
+  static double own_jacobian(const Quad& q, const Points& point) {
+    const Eigen::Vector3d n = (point[q[2]] - point[q[0]]).cross(point[q[3]] - point[q[1]]);
+    if (!(n.norm() > 0.)) return -1.;
+    const Eigen::Vector3d u = n.normalized();
+    double worst = 1.;
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector3d& p = point[q[k]];
+      const Eigen::Vector3d a = point[q[(k + 1) % 4]] - p, b = point[q[(k + 3) % 4]] - p;
+      const double l = a.norm() * b.norm();
+      worst = std::min(worst, l > 0. ? a.cross(b).dot(u) / l : 0.);
+    }
+    return worst;
+  }
+  /// The worst of it over pose 0 and the untangled poses.
+  double worst_jacobian(const Quad& q) const {
+    double worst = own_jacobian(q, m_point);
+    for (const auto& pose : m_pose_point) worst = std::min(worst, own_jacobian(q, pose));
+    return worst;
+  }
+  /// The scaled Jacobians of the quads around v in every untangled pose,
+  /// worst first: moves are compared on the worst, then the next (leximin),
+  /// so that a quad no move can mend, or a pose, does not stop the others
+  /// around it from getting better.
+  std::vector<double> jacobians_around(std::uint32_t v) const {
+    std::vector<double> j;
+    for (std::uint32_t f : m_faces_of[v]) {
+      j.push_back(own_jacobian(m_face[f], m_point));
+      for (const auto& pose : m_pose_point) j.push_back(own_jacobian(m_face[f], pose));
+    }
+    std::sort(j.begin(), j.end());
+    return j;
+  }
+  /// a raises b: better at the first place where they differ by more than rounding.
+  static bool raises(const std::vector<double>& a, const std::vector<double>& b) {
+    for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+      if (a[i] > b[i] + 1e-9) return true;
+      if (a[i] < b[i] - 1e-9) return false;
+    }
+    return false;
+  }
+  /// Distance from p to the quads around v (each split both ways), at `point`.
+  template <typename Points>
+  double distance_to_quads_around(std::uint32_t v, const Eigen::Vector3d& p, const Points& point) const {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::uint32_t f : m_faces_of[v]) {
+      const Quad& q = m_face[f];
+      for (int k = 0; k < 4; ++k)
+        best = std::min(best, closest_on_triangle(p, point[q[k]], point[q[(k + 1) % 4]], point[q[(k + 2) % 4]]).distance);
+    }
+    return best;
+  }
+  /// A surface point near v in pose 0 and each untangled pose, and its
+  /// distance there to the quads around v before v moves.
+  struct Watched_point {
+    std::vector<Eigen::Vector3d> at;
+    std::vector<double> distance;
+  };
+  /// Where v is, and the surface points nearest to its quads (`watch_surface()`).
+  std::vector<Watched_point> watched_around(std::uint32_t v) const {
+    std::vector<std::pair<Eigen::Vector3d, std::uint32_t>> points{{m_point[v], m_surface_face[v]}};
+    for (std::uint32_t f : m_faces_of[v])
+      for (const auto& watched : m_watched[f]) points.push_back({m_capture[watched.first].point, m_capture[watched.first].face});
+    std::vector<Watched_point> w(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i)
+      for (std::size_t k = 0; k <= m_pose_point.size(); ++k) {
+        w[i].at.push_back(k == 0 ? points[i].first : i == 0 ? m_pose_point[k - 1][v] : m_pose_at(k, points[i].first, points[i].second));
+        w[i].distance.push_back(distance_to_quads_around(v, w[i].at[k], k == 0 ? m_point : m_pose_point[k - 1]));
+      }
+    return w;
+  }
+  /// No watched point gets farther from the quads around v than it was, or
+  /// than `within` mean edges, in any untangled pose: a vertex at the tip of
+  /// an ear or on a rim does not cut it off to mend a quad.
+  bool keeps_surface(std::uint32_t v, const std::vector<Watched_point>& watched, double within) const {
+    for (const Watched_point& w : watched)
+      for (std::size_t k = 0; k < w.at.size(); ++k) {
+        const double d = distance_to_quads_around(v, w.at[k], k == 0 ? m_point : m_pose_point[k - 1]);
+        if (d > std::max(w.distance[k], within * (k == 0 ? m_mean_edge : m_pose_mean_edge[k - 1]))) return false;
+      }
+    return true;
+  }
+  void place(std::uint32_t v, const Eigen::Vector3d& p, std::uint32_t face) {
+    m_point[v] = p;
+    m_surface_face[v] = face;
+    for (std::size_t k = 0; k < m_pose_point.size(); ++k) m_pose_point[k][v] = m_pose_at(k + 1, p, face);
+  }
+
+  /// The relaxation judges quads against the normal of the fan around each
+  /// vertex and takes a step only where none falls below 0.1; the extraction
+  /// leaves quads that are concave or folded against their own diagonals
+  /// (at parts thinner than a cell, at irregular vertices), and a quad good
+  /// in pose 0 can fold in a pose that shears it. Each free vertex of a quad
+  /// below `m_untangle_below` in some pose tries the corners that would make
+  /// each of its quads a parallelogram, their mean, the mean of its edge
+  /// neighbours (fully, half and a quarter of the way) and a pattern of
+  /// steps in its tangent plane, projected onto its sheet, and takes the one
+  /// that most raises the sorted worst-pose Jacobians around it
+  /// (Gauss-Seidel, in vertex order: the same mesh on any thread count).
+  /// No vertex goes farther than one mean edge from where it started, and
+  /// only vertices that know their surface face move (the projection and
+  /// the poses start there).
+  bool untangling() const { return m_untangle_below > -1. && m_mean_edge > 0.; }
+  void begin_untangling() {
+    m_captured.assign(m_point.size(), 0);
+    if (!untangling()) return;
+    m_pose_point.assign(m_pose_count - 1, std::vector<Eigen::Vector3d>(m_point.size()));
+    for (std::size_t k = 0; k + 1 < m_pose_count; ++k)
+      for (std::uint32_t v = 0; v < m_point.size(); ++v)
+        if (m_vertex_alive[v] && m_surface_face[v] != none) m_pose_point[k][v] = m_pose_at(k + 1, m_point[v], m_surface_face[v]);
+    m_untangle_start = m_point;
+    m_pose_mean_edge.assign(m_pose_point.size(), 0.);
+    for (std::size_t k = 0; k < m_pose_point.size(); ++k) {
+      double length = 0.;
+      std::size_t edges = 0;
+      for (std::uint32_t f = 0; f < m_face.size(); ++f)
+        if (m_face_alive[f])
+          for (int c = 0; c < 4; ++c, ++edges) length += (m_pose_point[k][m_face[f][c]] - m_pose_point[k][m_face[f][(c + 1) % 4]]).norm();
+      m_pose_mean_edge[k] = edges ? length / double(edges) : 0.;
+    }
+  }
+  /// The vertices the untangling moved.
+  std::size_t end_untangling() {
+    m_pose_point.clear();
+    std::size_t moved = 0;
+    for (std::uint32_t v = 0; v < m_untangle_start.size(); ++v)
+      moved += !m_captured[v] && m_point[v] != m_untangle_start[v];
+    m_untangle_start.clear();
+    return moved;
+  }
+  void untangle() {
+    if (!untangling()) return;
+    watch_surface();
+    for (int round = 0; round < 30; ++round) {
+      std::vector<std::uint32_t> candidates;
+      for (std::uint32_t f = 0; f < m_face.size(); ++f) {
+        if (!m_face_alive[f]) continue;
+        const Quad& q = m_face[f];
+        if (worst_jacobian(q) >= m_untangle_below) continue;
+        for (std::uint32_t v : q)
+          if (!m_fixed[v] && !m_captured[v] && m_surface_face[v] != none) candidates.push_back(v);
+      }
+      std::sort(candidates.begin(), candidates.end());
+      candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+      std::size_t improved = 0;
+      for (std::uint32_t v : candidates) improved += untangle_vertex(v, m_untangle_start[v]);
+      if (improved == 0) break;
+    }
+  }
+  bool untangle_vertex(std::uint32_t v, const Eigen::Vector3d& origin) {
+    const std::vector<double> before = jacobians_around(v);
+    if (before.empty() || before.front() >= m_untangle_below) return false;
+    Eigen::Vector3d here, normal;
+    std::uint32_t face = m_surface_face[v];
+    m_project(m_point[v], face, here, normal);
+    std::vector<Eigen::Vector3d> targets;
+    Eigen::Vector3d mean_ideal = Eigen::Vector3d::Zero();
+    for (std::uint32_t f : m_faces_of[v]) {
+      const Quad& q = m_face[f];
+      const int k = position(q, v);
+      targets.push_back(m_point[q[(k + 1) % 4]] + m_point[q[(k + 3) % 4]] - m_point[q[(k + 2) % 4]]);
+      mean_ideal += targets.back();
+    }
+    targets.push_back(mean_ideal / double(m_faces_of[v].size()));
+    const std::vector<std::uint32_t> around = neighbours(v);
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (std::uint32_t w : around) mean += m_point[w];
+    targets.push_back(mean / double(around.size()));
+    const std::size_t aimed = targets.size();
+    // The pattern, for where no such corner helps (a vertex between two
+    // quads that pull it apart, or poses that shear its quads differently).
+    const Eigen::Vector3d was = m_point[v], t1 = normal.unitOrthogonal(), t2 = normal.cross(t1);
+    for (double length : {0.4, 0.2, 0.1, 0.05})
+      for (int k = 0; k < 8; ++k) {
+        const double a = 0.25 * CGAL_PI * k;
+        targets.push_back(was + length * m_mean_edge * (std::cos(a) * t1 + std::sin(a) * t2));
+      }
+    const std::uint32_t was_face = m_surface_face[v];
+    const double keep_within = 0.2;  // mean edges
+    const std::vector<Watched_point> watched = watched_around(v);
+    std::vector<double> best = before;
+    Eigen::Vector3d best_point = was;
+    std::uint32_t best_face = was_face;
+    for (std::size_t i = 0; i < targets.size(); ++i)
+      for (double step : {1., 0.5, 0.25}) {
+        if (i >= aimed && step != 1.) continue;  // the pattern has its own lengths
+        Eigen::Vector3d p, n;
+        std::uint32_t on = was_face;
+        m_project(was + step * (targets[i] - was), on, p, n);
+        if ((p - origin).norm() > m_mean_edge) continue;
+        place(v, p, on);
+        const std::vector<double> after = jacobians_around(v);
+        if (raises(after, best) && keeps_surface(v, watched, keep_within)) {
+          best = after;
+          best_point = p;
+          best_face = on;
+        }
+      }
+    place(v, best_point, best_face);
+    return best_point != was;
+  }
+
+  /// The quad nearest to each of `m_capture`'s points, and its distance.
+  bool nearest_quads(std::vector<double>& distance, std::vector<std::uint32_t>& nearest_quad) const {
+    using K = Kernel;
+    using Triangles = std::vector<K::Triangle_3>;
+    using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_triangle_primitive<K, Triangles::const_iterator>>>;
+    Triangles triangles;
+    std::vector<std::uint32_t> quad_of;
+    for (std::uint32_t f = 0; f < m_face.size(); ++f) {
+      if (!m_face_alive[f]) continue;
+      const Quad& q = m_face[f];
+      for (const K::Triangle_3& t : {K::Triangle_3(point(q[0]), point(q[1]), point(q[2])), K::Triangle_3(point(q[0]), point(q[2]), point(q[3]))})
+        if (!t.is_degenerate()) { triangles.push_back(t); quad_of.push_back(f); }
+    }
+    if (triangles.empty()) return false;
+    Tree tree(triangles.cbegin(), triangles.cend());
+    tree.build();
+    tree.accelerate_distance_queries();
+    distance.resize(m_capture.size());
+    nearest_quad.resize(m_capture.size());
+    with_threads(m_threads, [&] {
+      parallel_for_each_index(m_capture.size(), m_threads, [&](std::size_t i) {
+        const Eigen::Vector3d& p = m_capture[i].point;
+        const K::Point_3 x(p.x(), p.y(), p.z());
+        const auto hit = tree.closest_point_and_primitive(x);
+        distance[i] = std::sqrt(CGAL::squared_distance(x, hit.first));
+        nearest_quad[i] = quad_of[std::size_t(hit.second - triangles.cbegin())];
+      });
+    });
+    return true;
+  }
+  /// Each surface point of `m_capture` listed at its nearest quad, with its
+  /// distance: what the untangling must not uncover.
+  void watch_surface() {
+    m_watched.assign(m_face.size(), {});
+    std::vector<double> distance;
+    std::vector<std::uint32_t> nearest_quad;
+    if (m_capture.empty() || !nearest_quads(distance, nearest_quad)) return;
+    for (std::uint32_t i = 0; i < m_capture.size(); ++i) m_watched[nearest_quad[i]].push_back({i, distance[i]});
   }
 
   bool write_output(Mesh& out) {
