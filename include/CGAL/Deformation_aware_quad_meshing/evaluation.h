@@ -212,7 +212,7 @@ Quad_mesh_evaluation evaluate_quad_mesh(const TriangleMesh& reference_mesh, cons
     if (s.folded_quads > w.folded_quads || (s.folded_quads == w.folded_quads && s.poor_quads > w.poor_quads))
       result.worst_shape_pose = i;
   }
-  result.worst.shape.worst_quads = result.poses[result.worst_shape_pose].shape.worst_quads;
+  if (n > 0) result.worst.shape.worst_quads = result.poses[result.worst_shape_pose].shape.worst_quads;
   return result;
 }
 

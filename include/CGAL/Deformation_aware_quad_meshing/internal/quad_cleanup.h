@@ -1012,7 +1012,8 @@ private:
       }
     const std::uint32_t was_face = m_surface_face[v];
     const double keep_within = 0.2;  // mean edges
-    const std::vector<Watched_point> watched = watched_around(v);
+    std::vector<Watched_point> watched;  // made on the first candidate that raises: most vertices find none
+    bool watching = false;
     std::vector<double> best = before;
     Eigen::Vector3d best_point = was;
     std::uint32_t best_face = was_face;
@@ -1025,7 +1026,14 @@ private:
         if ((p - origin).norm() > m_mean_edge) continue;
         place(v, p, on);
         const std::vector<double> after = jacobians_around(v);
-        if (raises(after, best) && keeps_surface(v, watched, keep_within)) {
+        if (!raises(after, best)) continue;
+        if (!watching) {
+          place(v, was, was_face);
+          watched = watched_around(v);
+          watching = true;
+          place(v, p, on);
+        }
+        if (keeps_surface(v, watched, keep_within)) {
           best = after;
           best_point = p;
           best_face = on;
