@@ -409,7 +409,7 @@ private:
   /// The surface a change removes (a vertex, an edge's midpoint) must stay
   /// within half an edge of the new quads: a doublet or a collapse at the tip
   /// of an ear would cut the tip off.
-  bool keeps_shape(const Eigen::Vector3d& removed, const std::vector<Quad>& quads, double within = 0.5) const {
+  bool keeps_shape(const Eigen::Vector3d& removed, const std::vector<Quad>& quads) const {
     using K = Kernel;
     const K::Point_3 r(removed.x(), removed.y(), removed.z());
     double best = std::numeric_limits<double>::infinity();
@@ -420,7 +420,7 @@ private:
         for (const K::Triangle_3& t : {t0, t1})
           if (!t.is_degenerate()) best = std::min(best, CGAL::squared_distance(r, t));
       }
-    return best <= within * within * m_mean_edge * m_mean_edge;
+    return best <= 0.25 * m_mean_edge * m_mean_edge;
   }
   using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
   Kernel::Point_3 point(std::uint32_t v) const { return {m_point[v].x(), m_point[v].y(), m_point[v].z()}; }
