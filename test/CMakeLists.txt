@@ -6,13 +6,23 @@ add_executable(daqm_tests test_jacobian_metric.cpp test_combiners.cpp test_pose_
   test_face_graphs.cpp)
 target_link_libraries(daqm_tests PRIVATE Deformation_aware_quad_meshing GTest::gtest_main nlohmann_json::nlohmann_json)
 # Every test includes test_meshes.h (the package, CGAL, Eigen, GoogleTest):
-# parsed once, not in each of the ten translation units.
+# parsed once, not in each translation unit.
 target_precompile_headers(daqm_tests PRIVATE test_meshes.h)
+# Two unity translation units, one per core of CI's machine, each with three
+# of the files that run the whole pipeline: its templates are instantiated
+# and optimized twice instead of six times (doc/ci.md has the times).
+set_target_properties(daqm_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+# g++ takes the included files for headers and warns of their test fixtures in anonymous namespaces.
+target_compile_options(daqm_tests PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-subobject-linkage>)
+set_source_files_properties(test_quad_mesh.cpp test_end_to_end.cpp test_evaluation.cpp test_jacobian_metric.cpp
+  test_combiners.cpp PROPERTIES UNITY_GROUP pipeline_a)
+set_source_files_properties(test_face_graphs.cpp test_integer_parametrization.cpp test_quad_cleanup.cpp
+  test_pose_input.cpp test_cross_field.cpp PROPERTIES UNITY_GROUP pipeline_b)
 # OpenMesh, where installed, as one more FaceGraph the pipeline runs on.
 find_package(OpenMesh CONFIG QUIET)
 if(TARGET OpenMeshCore)
   target_link_libraries(daqm_tests PRIVATE OpenMeshCore)
-  set_source_files_properties(test_face_graphs.cpp PROPERTIES COMPILE_DEFINITIONS DAQM_HAVE_OPENMESH)
+  target_compile_definitions(daqm_tests PRIVATE DAQM_HAVE_OPENMESH)  # for test_face_graphs.cpp
 endif()
 # The shared pose sets live beside the checkout; tests skip cleanly without them.
 target_compile_definitions(daqm_tests PRIVATE DAQM_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"

@@ -55,12 +55,6 @@ struct Plane_lattice {
   }
 };
 
-const auto static_options = [](double faces) {
-  return DAQM::parameters::number_of_output_faces(
-      faces, DAQM::parameters::extremal_combiner(DAQM::Reference_combiner(),
-                                                 DAQM::parameters::orientation_guidance(DAQM::No_guidance())));
-};
-
 std::size_t irregular_interior_vertices(const Mesh& m) {
   std::size_t n = 0;
   for (Vertex v : m.vertices()) n += !m.is_border(v) && CGAL::degree(v, m) != 4;

@@ -25,6 +25,13 @@ namespace daqm_test {
 inline Eigen::Vector3d eig(const Point& p) { return {p.x(), p.y(), p.z()}; }
 inline Point pt(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
 
+/// The static mesh's options: `faces` quads, combine reference, no guidance.
+inline auto static_options(double faces) {
+  return DAQM::parameters::number_of_output_faces(
+      faces, DAQM::parameters::extremal_combiner(DAQM::Reference_combiner(),
+                                                 DAQM::parameters::orientation_guidance(DAQM::No_guidance())));
+}
+
 /// Grid of the unit square [0,1]^2 (z = 0), n x n cells, two triangles each.
 inline Mesh make_plane(int n, double size = 1.) {
   Mesh m;

@@ -172,9 +172,8 @@ TEST(QuadCleanup, UntanglingRaisesTheQuadsInEveryPoseGiven) {
   Grid g(6);
   g.points[g.id(3, 3)] = Eigen::Vector3d(3.35, 3.35, 0.);
   const Work_mesh in = on_surface(g.mesh());
-  const Cleanup::Pose_position squashed = [](std::size_t pose, const Eigen::Vector3d& p, std::uint32_t) {
-    EXPECT_EQ(pose, 1u);
-    return Eigen::Vector3d(p.x(), 0.1 * p.y(), 0.);
+  const Cleanup::Pose_positions squashed = [](const Eigen::Vector3d& p, std::uint32_t, std::vector<Eigen::Vector3d>& in_poses) {
+    in_poses.assign(1, Eigen::Vector3d(p.x(), 0.1 * p.y(), 0.));
   };
   auto in_pose_1 = [](Work_mesh m) {
     for (auto v : m.vertices()) m.point(v) = Work_mesh::Point(m.point(v).x(), 0.1 * m.point(v).y(), 0.);

@@ -414,13 +414,16 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     // edge (protrusions of a cell or two: Quad_cleanup::capture).
     Quad_cleanup_report relaxed;
     feature_radius = best_feature_radius;
-    const internal::Quad_cleanup::Pose_position pose_position = [&](std::size_t k, const Eigen::Vector3d& p,
-                                                                    std::uint32_t face) {
+    const internal::Quad_cleanup::Pose_positions pose_positions = [&](const Eigen::Vector3d& p, std::uint32_t face,
+                                                                      std::vector<Eigen::Vector3d>& in_poses) {
       const std::array<std::uint32_t, 3>& t = surface.triangles[face];
       const Eigen::Vector3d w = internal::closest_on_triangle(p, surface.reference_points[t[0]], surface.reference_points[t[1]],
                                                               surface.reference_points[t[2]]).barycentric;
-      const std::vector<Eigen::Vector3d>& pose = untangled_poses[k - 1];
-      return Eigen::Vector3d(w[0] * pose[t[0]] + w[1] * pose[t[1]] + w[2] * pose[t[2]]);
+      in_poses.resize(untangled_poses.size());
+      for (std::size_t k = 0; k < untangled_poses.size(); ++k) {
+        const std::vector<Eigen::Vector3d>& pose = untangled_poses[k];
+        in_poses[k] = w[0] * pose[t[0]] + w[1] * pose[t[1]] + w[2] * pose[t[2]];
+      }
     };
     std::vector<internal::Quad_cleanup::Surface_point> reference_vertices;
     for (std::size_t v = 0; v < surface.number_of_vertices(); ++v)
@@ -429,7 +432,7 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     best = internal::Quad_cleanup(best, project)
                .capturing(std::move(reference_vertices), 0.5, field_options.threads)
                .sliding_on_boundary(slide)
-               .untangling(0.2, untangled_poses.size() + 1, pose_position)
+               .untangling(0.2, untangled_poses.size() + 1, pose_positions)
                .run(relaxation, relaxed, false);
     report.cleanup.captured_points = relaxed.captured_points;
     report.cleanup.relaxed_vertices = relaxed.relaxed_vertices;

@@ -94,12 +94,15 @@ public:
     return *this;
   }
 
-  /// Where a point of the reference surface (on `face`) is in pose `pose`.
-  using Pose_position = std::function<Eigen::Vector3d(std::size_t pose, const Eigen::Vector3d& point, std::uint32_t face)>;
+  /// Where a point of the reference surface (on `face`) is in poses 1 to
+  /// n - 1, written to `in_poses[k - 1]` for pose k: one call for every pose,
+  /// since locating the point on its face costs more than each pose's sum.
+  using Pose_positions = std::function<void(const Eigen::Vector3d& point, std::uint32_t face,
+                                            std::vector<Eigen::Vector3d>& in_poses)>;
   /// `run()` ends by moving the free vertices of quads whose scaled Jacobian
   /// (as the evaluation measures it) is below `threshold`, in pose 0 or in
   /// any of poses 1 to `poses` - 1 given by `at` (see `untangle()`).
-  Quad_cleanup& untangling(double threshold, std::size_t poses = 1, Pose_position at = {}) {
+  Quad_cleanup& untangling(double threshold, std::size_t poses = 1, Pose_positions at = {}) {
     m_untangle_below = threshold;
     m_pose_count = at ? poses : 1;
     m_pose_at = std::move(at);
@@ -202,7 +205,8 @@ private:
   int m_threads = 1;
   double m_untangle_below = -2.;  // below every scaled Jacobian: no untangling
   std::size_t m_pose_count = 1;
-  Pose_position m_pose_at;
+  Pose_positions m_pose_at;
+  mutable std::vector<Eigen::Vector3d> m_in_poses;  // m_pose_at's output, reused
   std::vector<std::vector<Eigen::Vector3d>> m_pose_point;  // [pose - 1][vertex], while untangling
   std::vector<Eigen::Vector3d> m_untangle_start;
   std::vector<double> m_pose_mean_edge;
@@ -866,6 +870,17 @@ private:
     std::sort(j.begin(), j.end());
     return j;
   }
+  /// Whether a quad around v has a scaled Jacobian below `bound` in some
+  /// untangled pose: most places tried fail on their worst quad, found here
+  /// before every Jacobian is computed and sorted.
+  bool some_jacobian_around_below(std::uint32_t v, double bound) const {
+    for (std::uint32_t f : m_faces_of[v])
+      if (own_jacobian(m_face[f], m_point) < bound) return true;
+    for (const auto& pose : m_pose_point)
+      for (std::uint32_t f : m_faces_of[v])
+        if (own_jacobian(m_face[f], pose) < bound) return true;
+    return false;
+  }
   /// a raises b: better at the first place where they differ by more than rounding.
   static bool raises(const std::vector<double>& a, const std::vector<double>& b) {
     for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
@@ -897,11 +912,17 @@ private:
     for (std::uint32_t f : m_faces_of[v])
       for (const auto& watched : m_watched[f]) points.push_back({m_capture[watched.first].point, m_capture[watched.first].face});
     std::vector<Watched_point> w(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i)
-      for (std::size_t k = 0; k <= m_pose_point.size(); ++k) {
-        w[i].at.push_back(k == 0 ? points[i].first : i == 0 ? m_pose_point[k - 1][v] : m_pose_at(k, points[i].first, points[i].second));
-        w[i].distance.push_back(distance_to_quads_around(v, w[i].at[k], k == 0 ? m_point : m_pose_point[k - 1]));
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      w[i].at.push_back(points[i].first);
+      if (i == 0)
+        for (const auto& pose : m_pose_point) w[i].at.push_back(pose[v]);
+      else if (!m_pose_point.empty()) {
+        m_pose_at(points[i].first, points[i].second, m_in_poses);
+        w[i].at.insert(w[i].at.end(), m_in_poses.begin(), m_in_poses.end());
       }
+      for (std::size_t k = 0; k < w[i].at.size(); ++k)
+        w[i].distance.push_back(distance_to_quads_around(v, w[i].at[k], k == 0 ? m_point : m_pose_point[k - 1]));
+    }
     return w;
   }
   /// No watched point gets farther from the quads around v than it was, or
@@ -918,7 +939,9 @@ private:
   void place(std::uint32_t v, const Eigen::Vector3d& p, std::uint32_t face) {
     m_point[v] = p;
     m_surface_face[v] = face;
-    for (std::size_t k = 0; k < m_pose_point.size(); ++k) m_pose_point[k][v] = m_pose_at(k + 1, p, face);
+    if (m_pose_point.empty()) return;
+    m_pose_at(p, face, m_in_poses);
+    for (std::size_t k = 0; k < m_pose_point.size(); ++k) m_pose_point[k][v] = m_in_poses[k];
   }
 
   /// The relaxation judges quads against the normal of the fan around each
@@ -940,9 +963,8 @@ private:
     m_captured.assign(m_point.size(), 0);
     if (!untangling()) return;
     m_pose_point.assign(m_pose_count - 1, std::vector<Eigen::Vector3d>(m_point.size()));
-    for (std::size_t k = 0; k + 1 < m_pose_count; ++k)
-      for (std::uint32_t v = 0; v < m_point.size(); ++v)
-        if (m_vertex_alive[v] && m_surface_face[v] != none) m_pose_point[k][v] = m_pose_at(k + 1, m_point[v], m_surface_face[v]);
+    for (std::uint32_t v = 0; v < m_point.size(); ++v)
+      if (m_vertex_alive[v] && m_surface_face[v] != none) place(v, m_point[v], m_surface_face[v]);
     m_untangle_start = m_point;
     m_pose_mean_edge.assign(m_pose_point.size(), 0.);
     for (std::size_t k = 0; k < m_pose_point.size(); ++k) {
@@ -966,6 +988,17 @@ private:
   void untangle() {
     if (!untangling()) return;
     watch_surface();
+    // A vertex whose last try failed tries again only once a corner of its
+    // quads has moved since: nothing else changes what it would find.
+    std::vector<std::size_t> moved_at(m_point.size(), 0), failed_at(m_point.size(), 0);
+    std::size_t tick = 0;
+    const auto unchanged_since_failure = [&](std::uint32_t v) {
+      if (failed_at[v] == 0) return false;
+      for (std::uint32_t f : m_faces_of[v])
+        for (std::uint32_t w : m_face[f])
+          if (moved_at[w] > failed_at[v]) return false;
+      return true;
+    };
     for (int round = 0; round < 30; ++round) {
       std::vector<std::uint32_t> candidates;
       for (std::uint32_t f = 0; f < m_face.size(); ++f) {
@@ -978,7 +1011,16 @@ private:
       std::sort(candidates.begin(), candidates.end());
       candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
       std::size_t improved = 0;
-      for (std::uint32_t v : candidates) improved += untangle_vertex(v, m_untangle_start[v]);
+      for (std::uint32_t v : candidates) {
+        if (unchanged_since_failure(v)) continue;
+        ++tick;
+        if (untangle_vertex(v, m_untangle_start[v])) {
+          moved_at[v] = tick;
+          ++improved;
+        } else {
+          failed_at[v] = tick;
+        }
+      }
       if (improved == 0) break;
     }
   }
@@ -1025,6 +1067,7 @@ private:
         m_project(was + step * (targets[i] - was), on, p, n);
         if ((p - origin).norm() > m_mean_edge) continue;
         place(v, p, on);
+        if (some_jacobian_around_below(v, best.front() - 1e-9)) continue;  // cannot raise best (see raises())
         const std::vector<double> after = jacobians_around(v);
         if (!raises(after, best)) continue;
         if (!watching) {
