@@ -66,6 +66,30 @@ std::vector<std::vector<Tangent_tensor>> random_sets(std::mt19937& rng, std::siz
 
 } // namespace
 
+TEST(ApproximateMaximum, OfOnePoseOrOfPosesAllAlikeIsThatMetricToTheBit) {
+  // A copy of pose 0 must not change the mesh: the whole pipeline is
+  // sensitive to the last bit of G (QuadMesh.APoseEqualToPoseZero...). The
+  // eigen-composition of equation (4) rounds; the average plus its gains
+  // does not where there are none.
+  std::mt19937 rng(3);
+  std::vector<std::vector<Tangent_tensor>> one, two;  // (a sum of three rounds: the average itself is then off)
+  for (int f = 0; f < 300; ++f) {
+    const Tangent_tensor g = random_metric(rng);
+    one.push_back({g});
+    two.push_back({g, g});
+  }
+  for (const auto* set : {&one, &two}) {
+    DAQM::Approximate_maximum_combiner c;
+    const auto G = combine(c, *set);
+    std::size_t rounded = 0;
+    for (std::size_t f = 0; f < G.size(); ++f) {
+      const Tangent_tensor& g = (*set)[f][0];
+      rounded += G[f].xx != g.xx || G[f].xy != g.xy || G[f].yy != g.yy;
+    }
+    EXPECT_EQ(rounded, 0u) << set->front().size() << " poses";
+  }
+}
+
 TEST(ApproximateMaximum, ExactInPrincipalDirectionsAndBoundedByTwo) {
   std::mt19937 rng(1);
   const auto g = random_sets(rng, 400, 5);

@@ -120,7 +120,6 @@ inline Mesh make_cylinder(double r, double h, int around, int along) {
   return m;
 }
 
-/// The pose x -> f(x) of every vertex of the mesh.
 /// Torus of radii R, r around the z axis.
 inline Mesh make_torus(double R, double r, int around, int tube) {
   Mesh m;
@@ -139,6 +138,7 @@ inline Mesh make_torus(double R, double r, int around, int tube) {
   return m;
 }
 
+/// The pose x -> f(x) of every vertex of the mesh.
 inline std::vector<Point> deformed(const Mesh& m, const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& f) {
   std::vector<Point> p(m.number_of_vertices());
   for (auto v : m.vertices()) p[std::size_t(v)] = pt(f(eig(m.point(v))));

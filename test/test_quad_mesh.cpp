@@ -172,6 +172,36 @@ TEST(QuadMesh, StretchedPoseGivesQuadsOfAspectRatioTwo) {
   }
 }
 
+TEST(QuadMesh, APoseEqualToPoseZeroGivesTheStaticMeshWithEveryCombiner) {
+  // Every stage that reads the poses (the combiners, the guidance averaged
+  // over them, the untangling in each) must see a copy of pose 0 as pose 0:
+  // with the Euclidean metric g_0 is I, so the maxima, the mean and the
+  // exact maximum of I and I are I to the bit, and the mesh must be the one
+  // pose 0 alone gives, point for point.
+  const Mesh tri = make_torus(1., 0.4, 64, 24);
+  Poses alone(tri), twice(tri);
+  twice.add_pose(deformed(tri, [](const Eigen::Vector3d& x) { return x; }), "copy");
+  const auto remesh = [](const Poses& poses, auto combiner) {
+    Mesh quad;
+    DAQM::quadrangulate_poses(poses.reference_mesh(), poses, quad,
+                              DAQM::parameters::number_of_output_faces(600.).extremal_combiner(combiner));
+    return quad;
+  };
+  const Mesh expected = remesh(alone, DAQM::Reference_combiner());
+  ASSERT_NEAR(double(expected.number_of_faces()), 600., 60.);
+  const auto same = [&](const Mesh& m, const char* name) {
+    ASSERT_EQ(m.number_of_vertices(), expected.number_of_vertices()) << name;
+    ASSERT_EQ(m.number_of_faces(), expected.number_of_faces()) << name;
+    std::size_t moved = 0;
+    for (Vertex v : m.vertices()) moved += m.point(v) != expected.point(v);
+    EXPECT_EQ(moved, 0u) << name;
+  };
+  same(remesh(twice, DAQM::Reference_combiner()), "reference");
+  same(remesh(twice, DAQM::Approximate_maximum_combiner()), "max");
+  same(remesh(twice, DAQM::Exact_maximum_combiner()), "exact-max");
+  same(remesh(twice, DAQM::Average_combiner()), "average");
+}
+
 TEST(QuadMesh, ShearedPoseMeshesOrthogonallyInTheCombinedMetric) {
   // Pose 1 shears the plane by 30 degrees: x' = x + tan(30) y. The static
   // mesh, square in pose 0, has corners 30 degrees off in pose 1. The

@@ -107,9 +107,13 @@ public:
   static const char* name() { return "max"; }
 
 private:
+  /// The average plus what the maxima add along its eigenvectors: equation
+  /// (4) up to rounding, and the average to the bit where no pose exceeds it
+  /// (one pose, or poses all alike), so that such a set meshes as pose 0 does.
   Tangent_tensor unscaled(std::size_t f) const {
     const Eigen::Vector2d a = m_direction[f], b(-a.y(), a.x());
-    return Tangent_tensor::from_eigen(m_max[f].x(), a, m_max[f].y(), b);
+    const Tangent_tensor average = m_average.result(f);
+    return average + Tangent_tensor::from_eigen(m_max[f].x() - average(a), a, m_max[f].y() - average(b), b);
   }
   bool m_conservative;
   unsigned m_pass = 0;
