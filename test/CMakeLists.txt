@@ -49,6 +49,12 @@ if(TARGET daqm)
   set_tests_properties(cli.metric PROPERTIES FIXTURES_REQUIRED arm PASS_REGULAR_EXPRESSION "unit quads.*ratio 1\\.[1-9]")
   add_test(NAME cli.metric_guidance_poses COMMAND daqm metric ${arm} --guidance-poses 2 --quiet)
   set_tests_properties(cli.metric_guidance_poses PROPERTIES FIXTURES_REQUIRED arm PASS_REGULAR_EXPRESSION "guided poses +2\n")
+  # A log is not a terminal: each stage's end on a line of its own, never "1.0sposition field".
+  add_test(NAME cli.progress_in_a_log COMMAND daqm remesh ${arm} --faces 1500 --metric shape --combine exact-max
+           --out ${CMAKE_CURRENT_BINARY_DIR}/progress_quads.obj)
+  set_tests_properties(cli.progress_in_a_log PROPERTIES FIXTURES_REQUIRED arm
+                       PASS_REGULAR_EXPRESSION "position field and extraction +100.0% +[0-9.]+s\n"
+                       FAIL_REGULAR_EXPRESSION "[0-9]s[a-zA-Z]")
   add_test(NAME cli.missing_file_fails COMMAND daqm metric ${CMAKE_CURRENT_BINARY_DIR}/no_such_pose.obj)
   set_tests_properties(cli.missing_file_fails PROPERTIES WILL_FAIL TRUE)
   add_test(NAME cli.missing_file_message COMMAND daqm metric ${CMAKE_CURRENT_BINARY_DIR}/no_such_pose.obj)

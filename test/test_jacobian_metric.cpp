@@ -326,3 +326,85 @@ TEST(Guidance, LongAnimationsAreGuidedByEvenlySpacedPosesAndCombinedInEveryPose)
     ASSERT_EQ(maps.guidance[f].direction, none[std::size_t(f)].direction);
   }
 }
+
+namespace {
+
+/// Largest lattice-cell edge of face f under metric g at scale h, on pose 0.
+double cell_edge(const DAQM::internal::Triangle_domain<Mesh>& d, const Eigen::Matrix3d& g, std::size_t f, double h) {
+  return h / std::sqrt(d.frame(f).local(g).min_eigenvalue());
+}
+
+/// The Euclidean metric of every face, and the cell count giving `cell` edges.
+std::vector<Eigen::Matrix3d> identity_metric(const DAQM::internal::Triangle_domain<Mesh>& d, double cell, double& cells) {
+  std::vector<Eigen::Matrix3d> g(d.number_of_faces());
+  double area = 0.;
+  for (std::size_t f = 0; f < g.size(); ++f) {
+    g[f] = d.frame(f).world(DAQM::Tangent_tensor::identity());
+    area += d.areas[f];
+  }
+  cells = area / (cell * cell);
+  return g;
+}
+
+} // namespace
+
+TEST(ThinParts, AHornUnderThreeCellsAroundGetsCellsOfASixthOfItsCircumferenceGraded) {
+  const double r = 0.05, circumference = 2. * CGAL_PI * r;
+  const Mesh horn = make_sphere_with_horn(5, r, 1.);
+  const DAQM::internal::Triangle_domain<Mesh> d(horn, horn.points());
+  double cells = 0.;
+  std::vector<Eigen::Matrix3d> g = identity_metric(d, circumference / 2.5, cells);
+  const std::vector<Eigen::Matrix3d> before = g;
+  const DAQM::internal::Thin_part_floor floor = DAQM::internal::raise_metric_on_thin_parts(d, g, cells, 6., 1, 0.25);
+  // On the tube (curvature radius r, half thickness r): cells of 2 pi r / 6;
+  // on the sphere (radius 1, thickness 2): the metric as it was.
+  std::size_t tube = 0;
+  for (std::size_t f = 0; f < d.number_of_faces(); ++f) {
+    const auto& t = d.triangles[f];
+    const double z = (d.reference_points[t[0]] + d.reference_points[t[1]] + d.reference_points[t[2]]).z() / 3.;
+    if (z < 0.5) EXPECT_TRUE(g[f] == before[f]) << "sphere face " << f;
+    if (z < 1.2 || z > 1.8) continue;
+    ++tube;
+    EXPECT_NEAR(cell_edge(d, g[f], f, floor.h), circumference / 6., 0.15 * circumference / 6.) << "tube face " << f;
+  }
+  EXPECT_GT(tube, 100u);
+  EXPECT_GT(floor.raised_faces, tube);
+  // Graded: across every edge the cell changes by at most a quarter of the
+  // distance between the faces' centroids.
+  auto centre = [&](std::size_t f) {
+    const auto& t = d.triangles[f];
+    return Eigen::Vector3d((d.reference_points[t[0]] + d.reference_points[t[1]] + d.reference_points[t[2]]) / 3.);
+  };
+  double steepest = 0.;
+  for (std::size_t f = 0; f < d.number_of_faces(); ++f)
+    for (const std::int32_t n : d.face_neighbours[f]) {
+      if (n < 0) continue;
+      const std::size_t k = std::size_t(n);
+      const double step = std::abs(cell_edge(d, g[f], f, floor.h) - cell_edge(d, g[k], k, floor.h));
+      steepest = std::max(steepest, step / (centre(f) - centre(k)).norm());
+    }
+  EXPECT_LE(steepest, 0.25 + 1e-9);
+  EXPECT_GT(steepest, 0.1) << "no face on the way from the horn's cells to the sphere's";
+  // The sphere's cells grow to pay for the horn's, within the budget.
+  EXPECT_GT(floor.h, circumference / 2.5);
+  EXPECT_GT(floor.added_share, 0.);
+  EXPECT_LT(floor.added_share, 0.5);
+}
+
+TEST(ThinParts, SpheresPlanesAndABoxWithSharpEdgesAreNotThin) {
+  struct Case { const char* name; Mesh mesh; double cell; };
+  std::vector<Case> cases;
+  cases.push_back({"unit sphere, cells of 0.15", make_sphere(1., 4), 0.15});
+  cases.push_back({"plane, cells of 0.1", make_plane(40), 0.1});
+  cases.push_back({"unit box, cells of 1/8", make_fine_box(4), 0.125});
+  for (const Case& c : cases) {
+    const DAQM::internal::Triangle_domain<Mesh> d(c.mesh, c.mesh.points());
+    double cells = 0.;
+    std::vector<Eigen::Matrix3d> g = identity_metric(d, c.cell, cells);
+    const std::vector<Eigen::Matrix3d> before = g;
+    const DAQM::internal::Thin_part_floor floor = DAQM::internal::raise_metric_on_thin_parts(d, g, cells, 6., 1);
+    EXPECT_EQ(floor.raised_faces, 0u) << c.name;
+    EXPECT_TRUE(g == before) << c.name;
+    EXPECT_NEAR(floor.h, c.cell, 1e-9 * c.cell) << c.name;  // sqrt(area / cells), unchanged
+  }
+}

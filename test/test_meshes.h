@@ -92,6 +92,35 @@ inline Mesh make_sphere(double r, int levels) {
   return mesh_of(p, f);
 }
 
+/// The unit sphere (icosphere of `levels`) with a horn of radius `rho` and
+/// length `length` along +z: the cap within 0.35 rad of the pole becomes a
+/// round tip, a tube, and a smooth flare into the sphere.
+inline Mesh make_sphere_with_horn(int levels, double rho, double length) {
+  Mesh m = make_sphere(1., levels);
+  const double cap = 0.35;
+  for (auto v : m.vertices()) {
+    const Eigen::Vector3d p = eig(m.point(v));
+    const double theta = std::acos(std::clamp(p.z(), -1., 1.));
+    if (theta >= cap) continue;
+    const double s = theta / cap, phi = std::atan2(p.y(), p.x());
+    double r, z;
+    if (s < 0.15) {
+      const double a = s / 0.15 * CGAL_PI / 2.;
+      r = rho * std::sin(a);
+      z = 1. + length - rho + rho * std::cos(a);
+    } else if (s < 0.7) {
+      r = rho;
+      z = 1. + length - rho - (s - 0.15) / 0.55 * (length - rho);
+    } else {
+      const double u = (s - 0.7) / 0.3, w = u * u * (3. - 2. * u);
+      r = rho * (1. - w) + std::sin(cap) * w;
+      z = 1. - w + std::cos(cap) * w;
+    }
+    m.point(v) = Point(r * std::cos(phi), r * std::sin(phi), z);
+  }
+  return m;
+}
+
 /// The unit cube's surface, its 12 triangles split 1-to-4 at edge midpoints `levels` times.
 inline Mesh make_fine_box(int levels) {
   std::vector<Eigen::Vector3d> p;

@@ -794,3 +794,37 @@ TEST(QuadMesh, SheetProjectionStaysOnTheSheetItStartsOn) {
   // No start face: every face is tried.
   EXPECT_NEAR(sheets.closest(Eigen::Vector3d(1.5, 0.5, 0.1), std::uint32_t(-1)).distance, 0.1, 1e-12);
 }
+
+TEST(QuadMesh, AThinHornGetsSixQuadsAroundItAndNoPoorQuad) {
+  // A horn of radius 0.05 on the unit sphere at 1000 quads: cells of about
+  // 0.11, so its circumference (0.31) is under three cells.
+  const Mesh tri = make_sphere_with_horn(5, 0.05, 1.);
+  const Poses poses(tri);
+  auto quads_around = [](const Mesh& quad, double z) {
+    int n = 0;
+    for (auto f : quad.faces()) {
+      double lo = 1e9, hi = -1e9;
+      for (auto v : CGAL::vertices_around_face(quad.halfedge(f), quad)) {
+        lo = std::min(lo, quad.point(v).z());
+        hi = std::max(hi, quad.point(v).z());
+      }
+      n += lo < z && z < hi;
+    }
+    return n;
+  };
+  Mesh plain, floored;
+  DAQM::quadrangulate_poses(poses.reference_mesh(), poses, plain, static_options(1000));
+  const auto r =
+      DAQM::quadrangulate_poses(poses.reference_mesh(), poses, floored, static_options(1000).quads_around_thin_parts(6.));
+  EXPECT_GT(r.report.thin_part_faces, 0u);
+  int fewer = 0;
+  for (double z : {1.3, 1.6, 1.9}) {
+    EXPECT_GE(quads_around(floored, z), 6) << "z " << z;
+    fewer += quads_around(plain, z) < 6;
+  }
+  EXPECT_GT(fewer, 0) << "without the floor the horn has six quads around it already: the test shows nothing";
+  EXPECT_TRUE(topology(floored).valid);
+  EXPECT_NEAR(double(floored.number_of_faces()), 1000., 50.);
+  const DAQM::Quad_shape_statistics s = DAQM::quad_shape_statistics(floored, floored.points());
+  EXPECT_GT(s.scaled_jacobian_min, 0.2);
+}

@@ -77,11 +77,12 @@ void run_remesh(Remesh_options& o) {
     j["input"] = {{"poses", poses.number_of_poses()}, {"vertices", ref.number_of_vertices()}, {"faces", ref.number_of_faces()}};
     if (o.repair) j["input"]["repair"] = repair_json(o);
     j["options"] = choices_json(o);
-    j["options"].update({{"faces", o.faces}, {"quad_dominant", o.quad_dominant}, {"crease", o.crease}, {"seed", o.seed},
+    j["options"].update({{"faces", o.faces}, {"quad_dominant", o.quad_dominant}, {"crease", o.crease}, {"quads_around", o.quads_around}, {"seed", o.seed},
                          {"threads", o.threads}});
     j["output"] = counts;
     j["fields"] = {{"refinement_levels", r.refinement_levels}, {"vertices", r.field_vertices},
                    {"coarse_reference_vertices", r.coarse_reference_vertices},
+                   {"thin_part_faces", r.thin_part_faces}, {"thin_part_share", r.thin_part_share},
                    {"lattice_scale", r.position_field.lattice_scale}, {"sizing_attempts", r.sizing_attempts()},
                    {"attempt_faces", r.attempt_faces}, {"attempt_scales", r.attempt_scales},
                    {"cross_singularities", r.cross_field.singularities.size()},

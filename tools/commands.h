@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>  // isatty
+
 namespace daqm_tool {
 
 void add_example_poses_command(CLI::App& app);
@@ -99,7 +101,7 @@ inline void add_metric_choice_options(CLI::App* cmd, Metric_choices& o) {
 
 /// Options shared by the commands that run the whole pipeline.
 struct Pipeline_options : Metric_choices, Pose_input {
-  double faces = 1000., face_tolerance = 0.02, crease = 0., guidance_weight = 1.;
+  double faces = 1000., face_tolerance = 0.02, crease = 0., guidance_weight = 1., quads_around = 0.;
   int threads = 0, iterations = 20, relax = 10;
   unsigned seed = 0;
   bool quiet = false, no_cleanup = false;
@@ -115,6 +117,9 @@ inline void add_pipeline_options(CLI::App* cmd, Pipeline_options& o) {
       ->capture_default_str()->check(CLI::Range(0., 1e6));
   cmd->add_option("--crease", o.crease, "Dihedral angle (degrees) above which an edge is a crease the quads follow (0 = none)")
       ->capture_default_str()->check(CLI::Range(0., 180.));
+  cmd->add_option("--quads-around", o.quads_around,
+                  "Quads wanted around a thin part (fingers, horns, tails), for example 6: the density is raised there (0 = off)")
+      ->capture_default_str()->check(CLI::Range(0., 64.));
   cmd->add_option("--iterations", o.iterations, "Smoothing sweeps per hierarchy level")->capture_default_str()->check(CLI::Range(1, 10000));
   cmd->add_flag("--no-cleanup", o.no_cleanup, "Keep the extracted quads as they are (no valence-lowering clean-up)");
   cmd->add_option("--relax", o.relax, "Tangential relaxation steps of the quad vertices after the clean-up (0 = none)")
@@ -128,10 +133,18 @@ inline void add_pipeline_options(CLI::App* cmd, Pipeline_options& o) {
 /// already taken more than a second.
 class Progress_line {
 public:
-  explicit Progress_line(bool enabled) : m_enabled(enabled), m_start(std::chrono::steady_clock::now()) {}
+  explicit Progress_line(bool enabled)
+      : m_enabled(enabled), m_terminal(isatty(fileno(stderr)) != 0), m_start(std::chrono::steady_clock::now()) {}
+  /// On a terminal the line is rewritten in place, once the work has taken a
+  /// second; in a log (not a terminal, where a carriage return does not go
+  /// back) each stage's end is written, on a line of its own.
   void operator()(const std::string& stage, double fraction) {
     if (!m_enabled) return;
     const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_start).count();
+    if (!m_terminal) {
+      if (fraction >= 1.) std::fprintf(stderr, "%-24s %5.1f%%  %6.1fs\n", stage.c_str(), 100. * fraction, t);
+      return;
+    }
     if (t < 1.) return;
     std::fprintf(stderr, "\r%-24s %5.1f%%  %6.1fs", stage.c_str(), 100. * fraction, t);
     m_dirty = true;
@@ -144,7 +157,7 @@ public:
   ~Progress_line() { finish(); }
 
 private:
-  bool m_enabled, m_dirty = false;
+  bool m_enabled, m_terminal, m_dirty = false;
   std::chrono::steady_clock::time_point m_start;
 };
 

@@ -30,6 +30,7 @@ auto run_pipeline(const Pipeline_options& o, const Mesh& reference, const PoseRa
           .guidance_weight(o.guidance_weight)
           .quad_cleanup(!o.no_cleanup)
           .relaxation_iterations(o.relax)
+          .quads_around_thin_parts(o.quads_around)
           .number_of_threads(o.threads)
           .progress_callback(DAQM::Progress_callback(std::ref(progress)))
           .random_seed(o.seed)

@@ -12,6 +12,7 @@
 #include <CGAL/Deformation_aware_quad_meshing/internal/reference_coarsening.h>
 #include <CGAL/Deformation_aware_quad_meshing/internal/reference_refinement.h>
 #include <CGAL/Deformation_aware_quad_meshing/internal/sheet_projection.h>
+#include <CGAL/Deformation_aware_quad_meshing/internal/thin_parts.h>
 
 #include <boost/property_map/function_property_map.hpp>
 #include <boost/property_map/property_map.hpp>
@@ -35,6 +36,10 @@ struct Quadrangulation_report {
   /// Vertices of the decimated reference the fields started from when the
   /// input has over 32 vertices per lattice cell (16 per cell then); 0: not decimated.
   std::size_t coarse_reference_vertices = 0;
+  /// Reference faces whose metric `quads_around_thin_parts` raised, and the
+  /// share of the lattice cells that this added.
+  std::size_t thin_part_faces = 0;
+  double thin_part_share = 0.;  ///< of the final g-area
   std::vector<std::size_t> attempt_faces;  ///< per position-field solve to hit the face count, the count it gave, in order
   std::vector<double> attempt_scales;      ///< the lattice scale h of each of them
   /// Position-field solves made to hit the face count.
@@ -134,6 +139,10 @@ Quad_embedding<TriangleMesh> embed_on_sheets(
 ///     default 0.02 (else the nearest of 16 attempts) \cgalParamNEnd
 ///   \cgalParamNBegin{quad_dominant} keep the triangles the extraction leaves, default `false` (mended into quads) \cgalParamNEnd
 ///   \cgalParamNBegin{quad_cleanup} valence-lowering clean-up of the quads, default `true` \cgalParamNEnd
+///   \cgalParamNBegin{quads_around_thin_parts} quads wanted around a part whose local radius (half its
+///     thickness on pose 0, but at least half its curvature radius) is small against the cell: the metric is raised
+///     there, within the face budget (at most half of it), default 0: off (6 is the value measured in
+///     doc/extraction.md, "Thin parts") \cgalParamNEnd
 ///   \cgalParamNBegin{relaxation_iterations} tangential relaxation steps after the clean-up, default 10 \cgalParamNEnd
 ///   \cgalParamNBegin{crease_angle} dihedral angle in degrees above which an edge is a crease the quads keep,
 ///     default 0 (none) \cgalParamNEnd
@@ -206,6 +215,13 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
 
   // Fields on the (refined) reference.
   t0 = Clock::now();
+  const double quads_around = internal::choose(np, internal_np::quads_around_thin_parts_t{}, 0.);
+  internal::Thin_part_floor thin;
+  internal::with_threads(field_options.threads, [&] {
+    thin = internal::raise_metric_on_thin_parts(domain, metric_of, target, quads_around, field_options.threads);
+  });
+  report.thin_part_faces = thin.raised_faces;
+  report.thin_part_share = thin.added_share;
   const double g_area = internal::g_area(domain, boost::make_iterator_property_map(metric_of.begin(), fim));
   if (!(g_area > 0.)) throw Input_error("quadrangulate_poses: the reference mesh has no area in the metric");
   // One quad per lattice cell.
