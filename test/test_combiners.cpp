@@ -279,3 +279,40 @@ TEST(Complexity, ScalesWithSqrtDetAndNormalises) {
   EXPECT_NEAR(s, 0.5, 1e-12);
   EXPECT_NEAR(DAQM::metric_complexity(mesh, maps.metric), 12., 1e-12);
 }
+
+TEST(StretchCap, ClampsTheStretchRelativeToPoseZeroAndLeavesTheRestToTheBit) {
+  // Pose 0's metric an anisotropic g_0 = R diag(1, 4) R^T; pose 1 stretches face 0
+  // by 10 along g_0's first axis (relative eigenvalue 100) and face 1 by 1.5 (2.25).
+  const Eigen::Vector2d a = unit(0.4), b = unit(0.4 + CGAL_PI / 2.);
+  const Tangent_tensor g0 = Tangent_tensor::from_eigen(1., a, 4., b);
+  const Eigen::Matrix2d root = g0.sqrt().matrix();
+  auto relative = [&](double s, double t) {  // g_0^{1/2} diag(s^2, t^2) g_0^{1/2} in g_0's eigenbasis
+    const Eigen::Matrix2d d = Tangent_tensor::from_eigen(s * s, a, t * t, b).matrix();
+    return Tangent_tensor(Eigen::Matrix2d(root * d * root));
+  };
+  const std::vector<std::vector<Tangent_tensor>> g = {{g0, relative(10., 1.)}, {g0, relative(1.5, 1.)}};
+  DAQM::Exact_maximum_combiner plain;
+  const std::vector<Tangent_tensor> uncapped = combine(plain, g);
+  DAQM::Stretch_capped_combiner<DAQM::Exact_maximum_combiner> capped(DAQM::Exact_maximum_combiner(), 2.);
+  const std::vector<Tangent_tensor> out = combine(capped, g);
+  // Face 0: stretch 10 along a becomes 2, the other direction stays g_0's.
+  const Tangent_tensor expected = relative(2., 1.);
+  EXPECT_NEAR(out[0].xx, expected.xx, 1e-9);
+  EXPECT_NEAR(out[0].xy, expected.xy, 1e-9);
+  EXPECT_NEAR(out[0].yy, expected.yy, 1e-9);
+  EXPECT_NEAR(out[0](a), 4. * g0(a), 1e-9);
+  EXPECT_NEAR(out[0](b), g0(b), 1e-9);
+  // Face 1: within the cap, the inner result to the bit.
+  EXPECT_EQ(out[1].xx, uncapped[1].xx);
+  EXPECT_EQ(out[1].xy, uncapped[1].xy);
+  EXPECT_EQ(out[1].yy, uncapped[1].yy);
+  // Off (cap 0): the inner result everywhere, and pose 0 is not asked for more than the inner needs.
+  DAQM::Stretch_capped_combiner<DAQM::Reference_combiner> off(DAQM::Reference_combiner(), 0.);
+  EXPECT_FALSE(off.uses_pose(1, 0));
+  DAQM::Stretch_capped_combiner<DAQM::Exact_maximum_combiner> none(DAQM::Exact_maximum_combiner(), 0.);
+  const std::vector<Tangent_tensor> same = combine(none, g);
+  for (std::size_t f = 0; f < 2; ++f) {
+    EXPECT_EQ(same[f].xx, uncapped[f].xx);
+    EXPECT_EQ(same[f].yy, uncapped[f].yy);
+  }
+}

@@ -77,7 +77,7 @@ void run_remesh(Remesh_options& o) {
     j["input"] = {{"poses", poses.number_of_poses()}, {"vertices", ref.number_of_vertices()}, {"faces", ref.number_of_faces()}};
     if (o.repair) j["input"]["repair"] = repair_json(o);
     j["options"] = choices_json(o);
-    j["options"].update({{"faces", o.faces}, {"quad_dominant", o.quad_dominant}, {"crease", o.crease}, {"quads_around", o.quads_around}, {"seed", o.seed},
+    j["options"].update({{"faces", o.faces}, {"quad_dominant", o.quad_dominant}, {"crease", o.crease}, {"quads_around", o.quads_around}, {"max_stretch", o.max_stretch}, {"seed", o.seed},
                          {"threads", o.threads}});
     j["output"] = counts;
     j["fields"] = {{"refinement_levels", r.refinement_levels}, {"vertices", r.field_vertices},

@@ -101,7 +101,7 @@ inline void add_metric_choice_options(CLI::App* cmd, Metric_choices& o) {
 
 /// Options shared by the commands that run the whole pipeline.
 struct Pipeline_options : Metric_choices, Pose_input {
-  double faces = 1000., face_tolerance = 0.02, crease = 0., guidance_weight = 1., quads_around = 0.;
+  double faces = 1000., face_tolerance = 0.02, crease = 0., guidance_weight = 1., quads_around = 0., max_stretch = 4.;
   int threads = 0, iterations = 20, relax = 10;
   unsigned seed = 0;
   bool quiet = false, no_cleanup = false;
@@ -120,6 +120,9 @@ inline void add_pipeline_options(CLI::App* cmd, Pipeline_options& o) {
   cmd->add_option("--quads-around", o.quads_around,
                   "Quads wanted around a thin part (fingers, horns, tails), for example 6: the density is raised there (0 = off)")
       ->capture_default_str()->check(CLI::Range(0., 64.));
+  cmd->add_option("--max-stretch", o.max_stretch,
+                  "Cap on the stretch the combined metric takes from the poses, relative to pose 0 (0 = off)")
+      ->capture_default_str()->check(CLI::Range(0., 1e6));
   cmd->add_option("--iterations", o.iterations, "Smoothing sweeps per hierarchy level")->capture_default_str()->check(CLI::Range(1, 10000));
   cmd->add_flag("--no-cleanup", o.no_cleanup, "Keep the extracted quads as they are (no valence-lowering clean-up)");
   cmd->add_option("--relax", o.relax, "Tangential relaxation steps of the quad vertices after the clean-up (0 = none)")

@@ -31,6 +31,7 @@ auto run_pipeline(const Pipeline_options& o, const Mesh& reference, const PoseRa
           .quad_cleanup(!o.no_cleanup)
           .relaxation_iterations(o.relax)
           .quads_around_thin_parts(o.quads_around)
+          .maximum_stretch(o.max_stretch)
           .number_of_threads(o.threads)
           .progress_callback(DAQM::Progress_callback(std::ref(progress)))
           .random_seed(o.seed)

@@ -221,6 +221,62 @@ private:
   bool m_max_done = false, m_min_done = false;
 };
 
+/// Any combiner with the stretch it passes on capped, beyond the paper: the
+/// eigenvalues of G relative to g_0 (G's in the basis where pose 0's metric is
+/// the identity) are clamped to [1 / s^2, s^2] for the cap s. A triangle that
+/// some pose stretches hundreds of times (a sliver of the input) would ask for
+/// cells that no static connectivity keeps in pose 0 and in that pose, and its
+/// metric jumps against its neighbours'. Where no face exceeds the cap, G is
+/// returned to the bit; a cap of 0 is off.
+template <typename Combiner>
+class Stretch_capped_combiner {
+public:
+  /// Caps `inner`'s result at stretch `cap` (0: off).
+  Stretch_capped_combiner(Combiner inner, double cap) : m_inner(std::move(inner)), m_cap(cap) {}
+  /// Makes room for `faces` faces, and for pose 0's metric when capped.
+  void begin(std::size_t faces) {
+    m_inner.begin(faces);
+    m_g0.assign(m_cap > 0. ? faces : 0, Tangent_tensor());
+  }
+  /// What the inner combiner needs, and pose 0 in pass 0 when capped.
+  bool uses_pose(std::size_t pose, unsigned pass) const {
+    return m_inner.uses_pose(pose, pass) || (m_cap > 0. && pose == 0 && pass == 0);
+  }
+  /// Starts pass `pass` of the inner combiner.
+  void begin_pass(unsigned pass) { m_pass = pass; m_inner.begin_pass(pass); }
+  /// Keeps pose 0's g, and passes g on where the inner combiner takes it.
+  void add(std::size_t f, std::size_t pose, const Tangent_tensor& g) {
+    if (m_cap > 0. && pose == 0 && m_pass == 0) m_g0[f] = g;
+    if (m_inner.uses_pose(pose, m_pass)) m_inner.add(f, pose, g);
+  }
+  /// Whether the inner combiner needs another pass.
+  bool end_pass() { return m_inner.end_pass(); }
+  /// The inner result of face `f`, capped.
+  Tangent_tensor result(std::size_t f) const {
+    const Tangent_tensor G = m_inner.result(f);
+    if (!(m_cap > 0.) || !(m_g0[f].determinant() > 0.)) return G;
+    const Eigen::Matrix2d root = m_g0[f].sqrt().matrix(), inverse_root = root.inverse();
+    const Tangent_tensor relative(Eigen::Matrix2d(inverse_root * G.matrix() * inverse_root));
+    double lo, hi;
+    relative.eigenvalues(lo, hi);
+    const double top = m_cap * m_cap;
+    if (lo >= 1. / top && hi <= top) return G;
+    const Tangent_tensor clamped =
+        relative.map_eigenvalues([top](double l) { return std::min(std::max(l, 1. / top), top); });
+    return Tangent_tensor(Eigen::Matrix2d(root * clamped.matrix() * root));
+  }
+  /// The inner combiner's name.
+  const char* name() const { return m_inner.name(); }
+  /// The inner combiner.
+  const Combiner& inner() const { return m_inner; }
+
+private:
+  Combiner m_inner;
+  double m_cap;
+  unsigned m_pass = 0;
+  std::vector<Tangent_tensor> m_g0;
+};
+
 /// @}
 
 } // namespace Deformation_aware_quad_meshing

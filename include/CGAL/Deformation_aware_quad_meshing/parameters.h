@@ -21,7 +21,8 @@ using Progress_callback = std::function<void(const std::string&, double)>;
   X(pullback_cache_bytes) X(guidance_weight) X(boundary_alignment) X(pose_metric) X(extremal_combiner)    \
   X(orientation_guidance) X(number_of_output_faces) X(quad_dominant) X(face_count_tolerance)              \
   X(hausdorff_error_bound) X(maximum_embedding_distance) X(store_vertex_distances) X(crease_angle)       \
-  X(store_fields) X(quad_cleanup) X(relaxation_iterations) X(guidance_poses) X(quads_around_thin_parts)
+  X(store_fields) X(quad_cleanup) X(relaxation_iterations) X(guidance_poses) X(quads_around_thin_parts) \
+  X(maximum_stretch)
 
 namespace internal_np {
 #define DAQM_PARAMETER_TAG(name) struct name##_t {};
@@ -136,6 +137,9 @@ DAQM_PARAMETER_FUNCTION(relaxation_iterations)
 /// but at least half its curvature radius) whose circumference is small against the lattice cell: the metric
 /// is raised there, inside the face budget (default 0: off; doc/extraction.md, "Thin parts", measures 6).
 DAQM_PARAMETER_FUNCTION(quads_around_thin_parts)
+/// `quadrangulate_poses()`: the combined metric's stretch relative to pose 0's metric is capped at this
+/// factor (`Stretch_capped_combiner`; default 4, 0: off).
+DAQM_PARAMETER_FUNCTION(maximum_stretch)
 #undef DAQM_PARAMETER_FUNCTION
 #undef DAQM_PARAMETER_LIST
 } // namespace parameters

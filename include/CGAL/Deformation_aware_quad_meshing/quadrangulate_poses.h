@@ -139,6 +139,8 @@ Quad_embedding<TriangleMesh> embed_on_sheets(
 ///     default 0.02 (else the nearest of 16 attempts) \cgalParamNEnd
 ///   \cgalParamNBegin{quad_dominant} keep the triangles the extraction leaves, default `false` (mended into quads) \cgalParamNEnd
 ///   \cgalParamNBegin{quad_cleanup} valence-lowering clean-up of the quads, default `true` \cgalParamNEnd
+///   \cgalParamNBegin{maximum_stretch} cap s of the combined metric relative to pose 0's (its eigenvalues
+///     there clamped to [1/s^2, s^2], `Stretch_capped_combiner`), default 4 (0: off; doc/metric_stage.md) \cgalParamNEnd
 ///   \cgalParamNBegin{quads_around_thin_parts} quads wanted around a part whose local radius (half its
 ///     thickness on pose 0, but at least half its curvature radius) is small against the cell: the metric is raised
 ///     there, within the face budget (at most half of it), default 0: off (6 is the value measured in
@@ -208,7 +210,9 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   report.metric = [&] {
     // The combiner's state is needed in this stage only (34 MB at 844k triangles for the maximum).
     auto combiner = internal::choose(np, internal_np::extremal_combiner_t{}, Approximate_maximum_combiner());
-    return internal::compute_deformation_metric_on(domain, poses, metric, combiner, guidance, metric_of, guidance_of,
+    Stretch_capped_combiner<decltype(combiner)> capped(std::move(combiner),
+                                                       internal::choose(np, internal_np::maximum_stretch_t{}, 4.));
+    return internal::compute_deformation_metric_on(domain, poses, metric, capped, guidance, metric_of, guidance_of,
                                                    np, observe);
   }();
   report.seconds_metric = seconds(t0);
