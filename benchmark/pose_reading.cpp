@@ -109,7 +109,7 @@ void animation_metric(const std::string& dir, std::size_t frames) {
     if (!(every[f].weight > 0. && sampled[f].weight > 0.)) continue;
     // Angle between the two crosses, in [0, 45] degrees.
     const double c = std::min(1., std::abs(every[f].direction.dot(sampled[f].direction)));
-    const double a = std::acos(c) * 180. / 3.141592653589793;
+    const double a = std::acos(c) * 180. / CGAL_PI;
     const double angle = std::min(a, 90. - a);
     sum += angle;
     worst = std::max(worst, angle);

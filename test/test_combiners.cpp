@@ -35,7 +35,7 @@ Tangent_tensor brute_force_upper_bound(const std::vector<Tangent_tensor>& g, int
   std::vector<Eigen::Vector3d> row(K);
   std::vector<double> m(K, 0.);
   for (int k = 0; k < K; ++k) {
-    const Eigen::Vector2d v = unit(3.14159265358979323846 * k / K);
+    const Eigen::Vector2d v = unit(CGAL_PI * k / K);
     row[k] = Eigen::Vector3d(v.x() * v.x(), 2. * v.x() * v.y(), v.y() * v.y());
     for (const auto& gj : g) m[k] = std::max(m[k], gj(v));
   }
@@ -181,7 +181,7 @@ TEST(ExactMaximum, KnownSolutions) {
   // rotations and the optimum is unique, so G = c I, and c I >= g_k iff c >= 4.
   g = {{}};
   for (int k = 0; k < 3; ++k) {
-    const Eigen::Vector2d a = unit(k * 3.14159265358979323846 / 3.), b(-a.y(), a.x());
+    const Eigen::Vector2d a = unit(k * CGAL_PI / 3.), b(-a.y(), a.x());
     g[0].push_back(Tangent_tensor::from_eigen(4., a, 0.25, b));
   }
   const Tangent_tensor G = combine(exact, g)[0];
@@ -261,10 +261,10 @@ TEST(RosyAveraging, QuarterTurnsAreTheSameDirection) {
   EXPECT_NEAR(w, 2., 1e-12);
   // Conflicting directions 45 degrees apart with equal weights cancel; unequal ones attenuate.
   acc.add(1, unit(0.3));
-  acc.add(1, unit(0.3 + 3.14159265358979323846 / 4.));
+  acc.add(1, unit(0.3 + CGAL_PI / 4.));
   EXPECT_NEAR(acc.result(1).second, 0., 1e-12);
   acc.add(2, 3. * unit(0.3));
-  acc.add(2, 1. * unit(0.3 + 3.14159265358979323846 / 4.));
+  acc.add(2, 1. * unit(0.3 + CGAL_PI / 4.));
   EXPECT_NEAR(acc.result(2).second, 1., 1e-12);  // (3 - 1) / 2
   const Eigen::Vector2d d2 = acc.result(2).first;
   EXPECT_NEAR(std::cos(4. * (std::atan2(d2.y(), d2.x()) - 0.3)), 1., 1e-12);

@@ -27,7 +27,7 @@ struct Cross_maps : Face_maps {
 
 double angle_mod_90(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& n) {
   const double t = std::atan2(n.dot(a.cross(b)), a.dot(b));
-  return std::abs(std::remainder(t, 3.14159265358979323846 / 2.));
+  return std::abs(std::remainder(t, CGAL_PI / 2.));
 }
 
 } // namespace
@@ -84,7 +84,7 @@ TEST(CrossField, PlaneFollowsGuidanceWithin2Degrees) {
   const auto r = DAQM::compute_cross_field(mesh, maps.metric, maps.guidance, maps.cross,
                                            DAQM::parameters::boundary_alignment(false));
   EXPECT_GT(r.levels, 2u);
-  for (Vertex v : mesh.vertices()) EXPECT_LT(angle_mod_90(maps.cross[v], d, Eigen::Vector3d::UnitZ()), 2. * 3.14159265358979323846 / 180.);
+  for (Vertex v : mesh.vertices()) EXPECT_LT(angle_mod_90(maps.cross[v], d, Eigen::Vector3d::UnitZ()), 2. * CGAL_PI / 180.);
   EXPECT_TRUE(r.singularities.empty());
 }
 
@@ -118,7 +118,7 @@ TEST(CrossField, TorusHasNetIndexZero) {
   // Torus: R = 2, r = 0.6, as a grid of quads split in two.
   Mesh mesh;
   const int nu = 48, nv = 16;
-  const double pi = 3.14159265358979323846;
+  const double pi = CGAL_PI;
   for (int j = 0; j < nv; ++j)
     for (int i = 0; i < nu; ++i) {
       const double a = 2. * pi * i / nu, b = 2. * pi * j / nv, rr = 2. + 0.6 * std::cos(b);
@@ -145,7 +145,7 @@ TEST(CrossField, CylinderWithCurvatureGuidanceFollowsAxisAndCircumference) {
   DAQM::compute_cross_field(mesh, maps.metric, maps.guidance, maps.cross, DAQM::parameters::boundary_alignment(false));
   for (Vertex v : mesh.vertices()) {
     const Eigen::Vector3d p = eig(mesh.point(v)), n = Eigen::Vector3d(p.x(), p.y(), 0.).normalized();
-    EXPECT_LT(angle_mod_90(maps.cross[v], Eigen::Vector3d::UnitZ(), n), 3. * 3.14159265358979323846 / 180.);
+    EXPECT_LT(angle_mod_90(maps.cross[v], Eigen::Vector3d::UnitZ(), n), 3. * CGAL_PI / 180.);
   }
 }
 

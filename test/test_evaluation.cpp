@@ -149,7 +149,7 @@ TEST(Evaluation, AQuadGridFollowsAnAffinePoseWithKnownAngles) {
     EXPECT_LT(e.embedding_distance, 1e-12);
     for (const auto& p : e.poses) EXPECT_LE(p.distance.hausdorff, p.distance.error_bound + 1e-12);  // planar: exact
     EXPECT_NEAR(e.poses[0].shape.corner_angle_deviation_mean_deg, 0., 1e-9);
-    const double acute = std::acos(0.5 / std::sqrt(1.25)) * 180. / 3.14159265358979323846;
+    const double acute = std::acos(0.5 / std::sqrt(1.25)) * 180. / CGAL_PI;
     EXPECT_NEAR(e.poses[1].shape.min_angle_deg, acute, 1e-6);
     EXPECT_NEAR(e.poses[1].shape.corner_angle_deviation_mean_deg, 90. - acute, 1e-6);
     EXPECT_NEAR(e.worst.shape.corner_angle_deviation_mean_deg, 90. - acute, 1e-6);

@@ -134,7 +134,7 @@ inline Mesh make_fine_box(int levels) {
 /// Open cylinder of radius r around the z axis, z in [0, h].
 inline Mesh make_cylinder(double r, double h, int around, int along) {
   Mesh m;
-  const double pi = 3.14159265358979323846;
+  const double pi = CGAL_PI;
   for (int j = 0; j <= along; ++j)
     for (int i = 0; i < around; ++i) {
       const double a = 2. * pi * i / around;
@@ -152,7 +152,7 @@ inline Mesh make_cylinder(double r, double h, int around, int along) {
 /// Torus of radii R, r around the z axis.
 inline Mesh make_torus(double R, double r, int around, int tube) {
   Mesh m;
-  const double pi = 3.14159265358979323846;
+  const double pi = CGAL_PI;
   for (int j = 0; j < around; ++j)
     for (int i = 0; i < tube; ++i) {
       const double a = 2. * pi * j / around, b = 2. * pi * i / tube;
@@ -176,7 +176,7 @@ inline std::vector<Point> deformed(const Mesh& m, const std::function<Eigen::Vec
 
 /// Random symmetric positive definite tangent tensor with eigenvalues in [e^-s, e^s].
 inline DAQM::Tangent_tensor random_metric(std::mt19937& rng, double s = 2.) {
-  std::uniform_real_distribution<double> u(-s, s), a(0., 3.14159265358979323846);
+  std::uniform_real_distribution<double> u(-s, s), a(0., CGAL_PI);
   const double th = a(rng);
   const Eigen::Vector2d d(std::cos(th), std::sin(th)), e(-d.y(), d.x());
   return DAQM::Tangent_tensor::from_eigen(std::exp(u(rng)), d, std::exp(u(rng)), e);

@@ -287,7 +287,7 @@ TEST(QuadMesh, BentRegionGetsDenserWithTheMaximumOverPoses) {
   // The paper's Fig. 6: a strip whose middle third bends into a half cylinder in pose 1.
   Mesh tri = make_plane(60);
   Poses poses(tri);
-  const double pi = 3.14159265358979323846, r = (1. / 3.) / pi;
+  const double pi = CGAL_PI, r = (1. / 3.) / pi;
   poses.add_pose(deformed(tri, [&](const Eigen::Vector3d& x) -> Eigen::Vector3d {
                    if (x.x() < 1. / 3.) return x;
                    if (x.x() > 2. / 3.) return {1. / 3. - (x.x() - 2. / 3.), x.y(), 2. * r};
@@ -455,7 +455,7 @@ double share_of_faces_with_an_angle_under(const Mesh& m, double degrees) {
     for (Vertex v : CGAL::vertices_around_face(m.halfedge(f), m)) p.push_back(eig(m.point(v)));
     for (std::size_t k = 0; k < p.size(); ++k) {
       const Eigen::Vector3d a = p[(k + p.size() - 1) % p.size()] - p[k], b = p[(k + 1) % p.size()] - p[k];
-      if (std::atan2(a.cross(b).norm(), a.dot(b)) < degrees * 3.14159265358979323846 / 180.) { ++bad; break; }
+      if (std::atan2(a.cross(b).norm(), a.dot(b)) < degrees * CGAL_PI / 180.) { ++bad; break; }
     }
   }
   return double(bad) / double(m.number_of_faces());
@@ -694,7 +694,7 @@ TEST(QuadMesh, BoundaryChordSagittaOnACircleOfKnownRadius) {
   // chord over 8 edges has sagitta 2 (1 - cos(pi / 8)) there, more than in
   // pose 0, and the point that balances two chords of a circle is halfway.
   const int n = 64;
-  const double pi = 3.14159265358979323846;
+  const double pi = CGAL_PI;
   Mesh m;
   const Vertex centre = m.add_vertex(Point(0, 0, 0));
   std::vector<Vertex> ring;
@@ -737,7 +737,7 @@ TEST(QuadMesh, BoundaryChordsBalanceTowardWhereAPoseBendsTheBoundary) {
   const auto vertices = DAQM::internal::Boundary_chords::boundary_vertices(d);
   std::vector<Eigen::Vector3d> bent = d.reference_points;
   for (auto& p : bent)
-    if (p.y() == 0. && p.x() < 0.8) p.y() = 0.1 * std::pow(std::sin(3.14159265358979323846 * p.x() / 0.8), 3);
+    if (p.y() == 0. && p.x() < 0.8) p.y() = 0.1 * std::pow(std::sin(CGAL_PI * p.x() / 0.8), 3);
   const DAQM::internal::Boundary_chords both(d, vertices, {DAQM::internal::Boundary_chords::positions_of(vertices, d.reference_points), DAQM::internal::Boundary_chords::positions_of(vertices, bent)});
   const DAQM::internal::Boundary_chords rest(d, vertices, {});
   auto on_bottom = [&](const DAQM::internal::Boundary_chords& c, double x) {

@@ -4,6 +4,8 @@
 
 #include <CGAL/Deformation_aware_quad_meshing/pose_set.h>
 
+#include <CGAL/number_type_config.h>  // CGAL_PI
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -32,7 +34,7 @@ Pose_set<Point> make_arm_poses(std::size_t poses, const Arm_example& a = Arm_exa
   if (poses == 0) throw std::invalid_argument("make_arm_poses: at least one pose");
   // Profile (x, rho): cap, cylinder, cap; the tips are single vertices.
   std::vector<std::pair<double, double>> profile;
-  const double pi = 3.14159265358979323846;
+  const double pi = CGAL_PI;
   for (int k = 1; k <= a.cap_rings; ++k) {
     const double phi = pi / 2. * (1. - double(k) / a.cap_rings);
     profile.push_back({-a.radius * std::sin(phi), a.radius * std::cos(phi)});
@@ -103,7 +105,7 @@ template <typename Point = CGAL::Epick::Point_3>
 Pose_set<Point> make_mouth_poses(std::size_t poses, const Mouth_example& a = Mouth_example()) {
   if (poses == 0) throw std::invalid_argument("make_mouth_poses: at least one pose");
   if (a.rings < 4 || a.rings % 2 || a.around < 8) throw std::invalid_argument("make_mouth_poses: rings must be even and >= 4, around >= 8");
-  const double pi = 3.14159265358979323846;
+  const double pi = CGAL_PI;
   auto longitude = [&](int j) { return 2. * pi * j / a.around - pi; };  // 0 at +x for j = around / 2
   auto in_mouth = [&](int j) { return std::abs(longitude(j)) < a.mouth_half_width; };
   // Rest positions with a side: +1 on the upper lip, -1 on the lower, 0 elsewhere.

@@ -7,6 +7,7 @@
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
+#include <CGAL/number_type_config.h>  // CGAL_PI
 
 #include <Eigen/Core>
 
@@ -120,7 +121,7 @@ inline double percentile(std::vector<double>& values, double fraction) {
 /// \return the statistics, over its quads only
 template <typename PolygonMesh, typename VertexPointMap>
 Quad_shape_statistics quad_shape_statistics(const PolygonMesh& mesh, VertexPointMap vpm) {
-  constexpr double degrees = 180. / 3.14159265358979323846;
+  constexpr double degrees = 180. / CGAL_PI;
   Quad_shape_statistics s;
   std::vector<double> deviation, jacobian;
   double min_angle = std::numeric_limits<double>::infinity(), max_angle = 0.;

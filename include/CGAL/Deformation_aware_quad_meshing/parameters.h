@@ -4,6 +4,7 @@
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/number_type_config.h>  // CGAL_PI
 
 #include <cmath>
 #include <functional>
@@ -153,7 +154,7 @@ auto choose(const NP& np, Tag tag, const D& d) {
 template <typename NP>
 double crease_cosine(const NP& np) {
   const double degrees = choose(np, internal_np::crease_angle_t{}, 0.);
-  return degrees > 0. ? std::cos(degrees * 3.14159265358979323846 / 180.) : -2.;
+  return degrees > 0. ? std::cos(degrees * CGAL_PI / 180.) : -2.;
 }
 /// The `vertex_point_map` named parameter, or the mesh's own points.
 template <typename Mesh, typename NP>

@@ -10,6 +10,7 @@
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 
+#include <CGAL/number_type_config.h>  // CGAL_PI
 #include <CGAL/property_map.h>
 
 #include <map>
@@ -180,7 +181,7 @@ private:
           }
     });
     auto on_boundary = [&](std::uint32_t m) { return !boundary_edges[m].empty(); };
-    std::vector<double> angle_deficit(nv, 2. * 3.14159265358979323846);
+    std::vector<double> angle_deficit(nv, 2. * CGAL_PI);
     for (const auto& t : d.triangles)
       for (int k = 0; k < 3; ++k) {
         const Eigen::Vector3d a = d.reference_points[t[(k + 1) % 3]] - d.reference_points[t[k]];

@@ -5,6 +5,8 @@
 #include <CGAL/Deformation_aware_quad_meshing/internal/plane_quadric.h>
 #include <CGAL/Deformation_aware_quad_meshing/internal/triangle_domain.h>
 
+#include <CGAL/number_type_config.h>  // CGAL_PI
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -120,7 +122,7 @@ public:
     Plane_quadric planes;
     for_each_face_near(at.point, at.face, radius, [&](const Sheet_location& l) {
       if (m_d.degenerate[l.face]) return;
-      const double disk = 3.14159265358979323846 * (radius * radius - l.distance * l.distance);
+      const double disk = CGAL_PI * (radius * radius - l.distance * l.distance);
       planes.add(l.point, m_d.unit_normals[l.face], std::min(m_d.areas[l.face], disk));
     });
     int rank = 0;
