@@ -360,8 +360,7 @@ TEST(ThinParts, AHornUnderThreeCellsAroundGetsCellsOfASixthOfItsCircumferenceGra
   // on the sphere (radius 1, thickness 2): the metric as it was.
   std::size_t tube = 0;
   for (std::size_t f = 0; f < d.number_of_faces(); ++f) {
-    const auto& t = d.triangles[f];
-    const double z = (d.reference_points[t[0]] + d.reference_points[t[1]] + d.reference_points[t[2]]).z() / 3.;
+    const double z = d.centroid(f).z();
     if (z < 0.5) EXPECT_TRUE(g[f] == before[f]) << "sphere face " << f;
     if (z < 1.2 || z > 1.8) continue;
     ++tube;
@@ -371,17 +370,13 @@ TEST(ThinParts, AHornUnderThreeCellsAroundGetsCellsOfASixthOfItsCircumferenceGra
   EXPECT_GT(floor.raised_faces, tube);
   // Graded: across every edge the cell changes by at most a quarter of the
   // distance between the faces' centroids.
-  auto centre = [&](std::size_t f) {
-    const auto& t = d.triangles[f];
-    return Eigen::Vector3d((d.reference_points[t[0]] + d.reference_points[t[1]] + d.reference_points[t[2]]) / 3.);
-  };
   double steepest = 0.;
   for (std::size_t f = 0; f < d.number_of_faces(); ++f)
     for (const std::int32_t n : d.face_neighbours[f]) {
       if (n < 0) continue;
       const std::size_t k = std::size_t(n);
       const double step = std::abs(cell_edge(d, g[f], f, floor.h) - cell_edge(d, g[k], k, floor.h));
-      steepest = std::max(steepest, step / (centre(f) - centre(k)).norm());
+      steepest = std::max(steepest, step / (d.centroid(f) - d.centroid(k)).norm());
     }
   EXPECT_LE(steepest, 0.25 + 1e-9);
   EXPECT_GT(steepest, 0.1) << "no face on the way from the horn's cells to the sphere's";

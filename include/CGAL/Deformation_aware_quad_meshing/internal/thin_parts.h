@@ -30,7 +30,6 @@ namespace internal {
 
 /// What the floor did, for the report.
 struct Thin_part_floor {
-  std::size_t probed_faces = 0;   // faces whose thickness was measured (curved at the cell's scale)
   std::size_t raised_faces = 0;   // faces whose metric the floor raised
   double added_share = 0.;        // fraction of the final g-area the floor added
   double h = 0.;                  // the lattice scale with the floor in place
@@ -79,12 +78,9 @@ public:
     if (m_tree.empty()) build_tree();
     const Eigen::Vector3d n = m_domain.frame_normal(f);
     const Tangent_frame frame = m_domain.frame(f);
-    const auto& t = m_domain.triangles[f];
     // From just under the face: another sheet lying on it (two bodies in
     // contact) is not the far side of this one.
-    const Eigen::Vector3d c =
-        (m_domain.reference_points[t[0]] + m_domain.reference_points[t[1]] + m_domain.reference_points[t[2]]) / 3. -
-        1e-3 * std::sqrt(m_domain.areas[f]) * n;
+    const Eigen::Vector3d c = m_domain.centroid(f) - 1e-3 * std::sqrt(m_domain.areas[f]) * n;
     double longest = 0.;
     const double tilt = std::tan(15. * CGAL_PI / 180.);
     for (int k = -1; k < 4; ++k) {
@@ -136,8 +132,7 @@ void grade_floor(const Domain& d, std::vector<double>& weight, double gradation)
   using Item = std::pair<double, std::uint32_t>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
   for (std::size_t f = 0; f < nf; ++f) {
-    const auto& t = d.triangles[f];
-    centre[f] = (d.reference_points[t[0]] + d.reference_points[t[1]] + d.reference_points[t[2]]) / 3.;
+    centre[f] = d.centroid(f);
     if (weight[f] > 0.) {
       cell[f] = 1. / std::sqrt(weight[f]);
       queue.push({cell[f], std::uint32_t(f)});
@@ -170,6 +165,7 @@ template <typename Domain>
 Thin_part_floor raise_metric_on_thin_parts(const Domain& d, std::vector<Eigen::Matrix3d>& metric, double target,
                                            double quads_around, int threads, double gradation = 0.) {
   Thin_part_floor out;
+  if (!(quads_around > 0.)) return out;  // off: nothing per face on the default path
   const std::size_t nf = d.number_of_faces();
   std::vector<double> sqrt_det(nf, 0.), lambda_min(nf, 0.);
   std::vector<Tangent_tensor> local(nf);
@@ -181,7 +177,7 @@ Thin_part_floor raise_metric_on_thin_parts(const Domain& d, std::vector<Eigen::M
     lambda_min[f] = std::max(local[f].min_eigenvalue(), 0.);
     g_area += d.areas[f] * sqrt_det[f];
   }
-  if (!(g_area > 0.) || !(quads_around > 0.)) return out;
+  if (!(g_area > 0.)) return out;
   const double h0 = std::sqrt(g_area / target);
   // Probe the faces curved at the scale of their cell (with a margin of 2 for
   // the growth of h): only they can be thin.
@@ -193,7 +189,6 @@ Thin_part_floor raise_metric_on_thin_parts(const Domain& d, std::vector<Eigen::M
     const double cell = lambda_min[f] > 0. ? h0 / std::sqrt(lambda_min[f]) : std::numeric_limits<double>::infinity();
     const double r = 0.5 * radius.curvature_radius(f);
     if (!(per_radius * r < 2. * cell)) continue;
-    ++out.probed_faces;
     const double rho = std::max(r, radius.half_thickness(f));
     if (!(per_radius * rho < 2. * cell)) continue;
     weight[f] = 1. / (per_radius * rho * per_radius * rho);
@@ -206,14 +201,15 @@ Thin_part_floor raise_metric_on_thin_parts(const Domain& d, std::vector<Eigen::M
     const double s = 0.5 * target / floor_cells;
     for (double& w : weight) w *= s;
   }
+  // Face f's metric with its floor at scale h (the Loewner maximum with floor * I).
+  auto raised = [&](std::size_t f, double h) {
+    const double floor = weight[f] * h * h;
+    return local[f].map_eigenvalues([floor](double l) { return std::max(l, floor); });
+  };
   auto raised_area = [&](double h) {
     double sum = 0.;
-    for (std::size_t f = 0; f < nf; ++f) {
-      if (weight[f] == 0.) { sum += d.areas[f] * sqrt_det[f]; continue; }
-      const double floor = weight[f] * h * h;
-      const Tangent_tensor g = local[f].map_eigenvalues([floor](double l) { return std::max(l, floor); });
-      sum += d.areas[f] * std::sqrt(std::max(g.determinant(), 0.));
-    }
+    for (std::size_t f = 0; f < nf; ++f)
+      sum += d.areas[f] * (weight[f] == 0. ? sqrt_det[f] : std::sqrt(std::max(raised(f, h).determinant(), 0.)));
     return sum;
   };
   double h = h0;
@@ -224,11 +220,9 @@ Thin_part_floor raise_metric_on_thin_parts(const Domain& d, std::vector<Eigen::M
     if (done) break;
   }
   for (std::size_t f = 0; f < nf; ++f) {
-    if (weight[f] == 0.) continue;
-    const double floor = weight[f] * h * h;
-    if (lambda_min[f] >= floor) continue;
+    if (weight[f] == 0. || lambda_min[f] >= weight[f] * h * h) continue;
     ++out.raised_faces;
-    metric[f] = d.frame(f).world(local[f].map_eigenvalues([floor](double l) { return std::max(l, floor); }));
+    metric[f] = d.frame(f).world(raised(f, h));
   }
   out.h = h;
   out.added_share = 1. - g_area / (h * h * target);

@@ -56,6 +56,11 @@ struct Triangle_geometry {
     return t;
   }
   const Eigen::Vector3d& frame_normal(std::size_t f) const { return frame_axes[f][1]; }
+  /// Centroid of face f on pose 0.
+  Eigen::Vector3d centroid(std::size_t f) const {
+    const auto& t = triangles[f];
+    return (reference_points[t[0]] + reference_points[t[1]] + reference_points[t[2]]) / 3.;
+  }
   std::vector<Eigen::Matrix2d> edge_inverse;  // [b-a c-a]^{-1} in the face frame (for the Jacobians only)
   std::vector<double> areas;
   std::vector<char> degenerate;           // reference face degenerate
