@@ -1053,7 +1053,10 @@ private:
         targets.push_back(was + length * m_mean_edge * (std::cos(a) * t1 + std::sin(a) * t2));
       }
     const std::uint32_t was_face = m_surface_face[v];
-    const double keep_within = 0.2;  // mean edges
+    // In mean edges. A folded quad shows its surface inside out, which costs
+    // more than a point left up to a mean edge away (doc/extraction.md,
+    // "Untangling folded quads").
+    const double keep_within = before.front() <= 0. ? 1. : 0.2;
     std::vector<Watched_point> watched;  // made on the first candidate that raises: most vertices find none
     bool watching = false;
     std::vector<double> best = before;
