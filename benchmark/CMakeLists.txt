@@ -11,3 +11,6 @@ target_link_libraries(bench_experiments PRIVATE Deformation_aware_quad_meshing C
 target_compile_definitions(bench_experiments PRIVATE DAQM_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 add_executable(bench_pose_reading pose_reading.cpp)
 target_link_libraries(bench_pose_reading PRIVATE Deformation_aware_quad_meshing)
+add_executable(bench_evaluation evaluation.cpp)
+target_link_libraries(bench_evaluation PRIVATE Deformation_aware_quad_meshing)
+target_compile_definitions(bench_evaluation PRIVATE DAQM_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

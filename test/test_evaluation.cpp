@@ -2,6 +2,7 @@
 #include "test_meshes.h"
 
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Polygon_mesh_processing/distance.h>
 
 using namespace daqm_test;
 
@@ -51,6 +52,39 @@ TEST(Evaluation, HausdorffToAnOffsetCopyIsTheOffset) {
   const DAQM::Surface_distance s = DAQM::surface_distance(sphere, moved_along_normals(sphere, delta), o);
   EXPECT_NEAR(s.hausdorff, delta, 0.02 * delta);
   EXPECT_NEAR(s.mean, delta, 0.02 * delta);
+}
+
+TEST(Evaluation, HausdorffIsCgalsBoundedErrorOneWithinTheBound) {
+  // A tent: one vertex of a plane lifted by h; the apex is h from the plane.
+  const double h = 0.07;
+  const Mesh plane = make_plane(20);
+  Mesh tent = plane;
+  Vertex apex = *tent.vertices().begin();
+  for (Vertex v : tent.vertices())
+    if (CGAL::squared_distance(tent.point(v), Point(0.5, 0.5, 0.)) < CGAL::squared_distance(tent.point(apex), Point(0.5, 0.5, 0.))) apex = v;
+  tent.point(apex) = tent.point(apex) + CGAL::Epick::Vector_3(0., 0., h);
+  // A coarse sphere against a finer one with bumps: distances inside triangles, both ways.
+  const Mesh coarse = make_sphere(1., 2);
+  Mesh bumpy = make_sphere(1., 4);
+  for (Vertex v : bumpy.vertices()) {
+    const Point& p = bumpy.point(v);
+    bumpy.point(v) = CGAL::ORIGIN + (1. + 0.04 * std::sin(5. * p.x()) * std::cos(3. * p.y())) * (p - CGAL::ORIGIN);
+  }
+  for (double bound : {1e-3, 1e-5}) {
+    DAQM::Surface_distance_options o;
+    o.error_bound = bound;
+    const DAQM::Surface_distance t = DAQM::surface_distance(plane, tent, o);
+    EXPECT_NEAR(t.b_to_a, h, bound);
+    EXPECT_LE(t.b_to_a, h);  // a lower bound: a distance reached
+    for (const auto& [a, b] : {std::pair<const Mesh*, const Mesh*>{&plane, &tent}, {&coarse, &bumpy}}) {
+      const DAQM::Surface_distance d = DAQM::surface_distance(*a, *b, o);
+      const double cgal_a_to_b = CGAL::Polygon_mesh_processing::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(*a, *b, bound);
+      const double cgal_b_to_a = CGAL::Polygon_mesh_processing::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(*b, *a, bound);
+      EXPECT_GT(cgal_a_to_b + cgal_b_to_a, 10. * bound);
+      EXPECT_NEAR(d.a_to_b, cgal_a_to_b, bound);
+      EXPECT_NEAR(d.b_to_a, cgal_b_to_a, bound);
+    }
+  }
 }
 
 TEST(Evaluation, CornerAnglesAndScaledJacobiansOfGrids) {

@@ -4,13 +4,10 @@
 
 #include <CGAL/Deformation_aware_quad_meshing/mesh_quality.h>
 
-#include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/distance.h>
+#include <CGAL/Deformation_aware_quad_meshing/internal/bounded_hausdorff.h>
+#include <CGAL/Deformation_aware_quad_meshing/internal/nearest_triangle.h>
+
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/exceptions.h>
 
 #include <array>
 #include <vector>
@@ -31,9 +28,11 @@ struct Surface_distance {
 /// \ingroup PkgDAQMRef
 /// How `surface_distance()` measures.
 ///
-/// Hausdorff distances come from CGAL's
-/// `Polygon_mesh_processing::bounded_error_Hausdorff_distance()`: each is
-/// within `error_bound` of the true distance between the two triangle meshes.
+/// Hausdorff distances are bounded-error ones, by the branch and bound of
+/// CGAL's `Polygon_mesh_processing::bounded_error_Hausdorff_distance()` (Tang
+/// et al. 2009) with one AABB tree per mesh (`internal::bounded_hausdorff.h`
+/// says why not CGAL's call): each is within `error_bound` below the true
+/// distance between the two triangle meshes.
 /// Mean distances are area-weighted averages over about `samples` points on
 /// each mesh (centroids of a regular subdivision of every triangle), each
 /// measured to the other mesh through an AABB tree; deterministic.
@@ -44,81 +43,52 @@ struct Surface_distance_options {
 
 namespace internal {
 
-using Distance_kernel = CGAL::Epick;
 using Distance_mesh = CGAL::Surface_mesh<Distance_kernel::Point_3>;
 
-// CGAL 5.5's bounded-error Hausdorff distance asserts that the largest upper
-// bound left in its queue is positive (distance.h, is_positive(current_upmost)).
-// Where every triangle of `from` lies on `to` (a quad mesh snapped onto a
-// planar reference) that bound is 0, and so is the distance: the bound holds
-// the true distance from above and the lower bounds from below. Built
-// without NDEBUG, CGAL throws there instead of returning it.
-template <typename MeshFrom, typename MeshTo, typename NPFrom, typename NPTo>
-double one_sided_hausdorff(const MeshFrom& from, const MeshTo& to, double error_bound, const NPFrom& np_from,
-                           const NPTo& np_to) {
-  try {
-    return CGAL::Polygon_mesh_processing::bounded_error_Hausdorff_distance<CGAL::Sequential_tag>(from, to, error_bound,
-                                                                                                 np_from, np_to);
-  } catch (const CGAL::Assertion_exception& e) {
-    if (e.expression() != "is_positive(current_upmost)") throw;
-    return 0.;
-  }
-}
-
-template <typename TriangleMesh, typename VertexPointMap>
-class Triangle_distance_tree {
-public:
-  using Primitive = CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VertexPointMap>;
-  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Distance_kernel, Primitive>>;
-  Triangle_distance_tree(const TriangleMesh& mesh, VertexPointMap vpm) {
-    m_tree.insert(faces(mesh).first, faces(mesh).second, mesh, vpm);
-    m_tree.accelerate_distance_queries();
-  }
-  template <typename Point>
-  double distance(const Point& p) const {
-    const Distance_kernel::Point_3 q(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
-    return std::sqrt(m_tree.squared_distance(q));
-  }
-
-private:
-  Tree m_tree;
-};
-
-/// Area-weighted mean distance of `from` to `to_tree` by midpoint
-/// quadrature: each triangle is cut into m x m similar sub-triangles (m from
-/// its share of `samples`) and the distance is taken at their centroids.
-/// PMP's random sampling is not used here because it draws the point inside
-/// each triangle from CGAL's global default generator, whatever the seed:
-/// neither reproducible nor safe when poses run in parallel.
-template <typename TriangleMesh, typename VertexPointMap, typename Tree>
-double mean_distance(const TriangleMesh& from, VertexPointMap vpm, const Tree& to_tree, std::size_t samples) {
+/// Area-weighted mean distance of `from` to `to` by midpoint quadrature:
+/// each triangle is cut into m x m similar sub-triangles (m from its share of
+/// `samples`) and the distance is taken at their centroids, each query
+/// starting from the last one's hit (from that of the triangle's first corner,
+/// in `vertex_hits`). PMP's random sampling is not used here because it draws
+/// the point inside each triangle from CGAL's global default generator,
+/// whatever the seed: neither reproducible nor safe when poses run in
+/// parallel.
+template <typename TriangleMesh, typename VertexPointMap, typename Nearest>
+double mean_distance(const TriangleMesh& from, VertexPointMap vpm, const Nearest& to,
+                     const std::vector<typename Nearest::Hit>& vertex_hits, std::size_t samples) {
+  const auto vim = CGAL::get_initialized_vertex_index_map(from);
   std::vector<std::array<Eigen::Vector3d, 3>> triangles;
+  std::vector<std::size_t> first_corner;
   std::vector<double> areas;
   double total = 0.;
   for (auto f : faces(from)) {
     std::array<Eigen::Vector3d, 3> t;
     int k = 0;
-    for (auto v : CGAL::vertices_around_face(halfedge(f, from), from)) t[k++] = to_eigen(get(vpm, v));
+    for (auto v : CGAL::vertices_around_face(halfedge(f, from), from)) {
+      if (k == 0) first_corner.push_back(get(vim, v));
+      t[k++] = to_eigen(get(vpm, v));
+    }
     areas.push_back(0.5 * (t[1] - t[0]).cross(t[2] - t[0]).norm());
     triangles.push_back(t);
     total += areas.back();
   }
-  if (!(total > 0.)) return 0.;
+  if (!(total > 0.) || to.empty()) return 0.;
   double sum = 0.;
   for (std::size_t f = 0; f < triangles.size(); ++f) {
     const auto& t = triangles[f];
-    const int m = std::max(1, int(std::ceil(std::sqrt(double(samples) * areas[f] / total))));
+    const int m = std::max(1, int(std::lround(std::sqrt(double(samples) * areas[f] / total))));
     const Eigen::Vector3d du = (t[1] - t[0]) / m, dv = (t[2] - t[0]) / m;
+    typename Nearest::Hit hint = vertex_hits[first_corner[f]];
+    auto distance = [&](const Eigen::Vector3d& p) {
+      hint = to.nearest(Distance_kernel::Point_3(p.x(), p.y(), p.z()), hint);
+      return hint.distance;
+    };
     double face_sum = 0.;
     for (int i = 0; i < m; ++i)
       for (int j = 0; i + j < m; ++j) {
         const Eigen::Vector3d corner = t[0] + double(i) * du + double(j) * dv;
-        const Eigen::Vector3d up = corner + (du + dv) / 3.;  // centroid of the upright sub-triangle
-        face_sum += to_tree.distance(Distance_kernel::Point_3(up.x(), up.y(), up.z()));
-        if (i + j + 1 < m) {  // the inverted one beside it
-          const Eigen::Vector3d down = corner + 2. * (du + dv) / 3.;
-          face_sum += to_tree.distance(Distance_kernel::Point_3(down.x(), down.y(), down.z()));
-        }
+        face_sum += distance(corner + (du + dv) / 3.);  // centroid of the upright sub-triangle
+        if (i + j + 1 < m) face_sum += distance(corner + 2. * (du + dv) / 3.);  // the inverted one beside it
       }
     sum += areas[f] * face_sum / double(m * m);
   }
@@ -147,19 +117,19 @@ Surface_distance surface_distance(const TriangleMeshA& a, VertexPointMapA vpm_a,
                                   std::vector<double>* b_vertex_distances = nullptr) {
   Surface_distance d;
   d.error_bound = o.error_bound;
-  const auto np_a = CGAL::parameters::vertex_point_map(vpm_a).geom_traits(internal::Distance_kernel());
-  const auto np_b = CGAL::parameters::vertex_point_map(vpm_b).geom_traits(internal::Distance_kernel());
-  // Two one-sided calls rather than the symmetric one: both directions are reported.
-  d.a_to_b = internal::one_sided_hausdorff(a, b, o.error_bound, np_a, np_b);
-  d.b_to_a = internal::one_sided_hausdorff(b, a, o.error_bound, np_b, np_a);
+  // One tree per mesh, shared by the Hausdorff distance and the mean.
+  const internal::Nearest_triangle<TriangleMeshA, VertexPointMapA> tree_a(a, vpm_a);
+  const internal::Nearest_triangle<TriangleMeshB, VertexPointMapB> tree_b(b, vpm_b);
+  std::vector<typename internal::Nearest_triangle<TriangleMeshB, VertexPointMapB>::Hit> a_hits;
+  std::vector<typename internal::Nearest_triangle<TriangleMeshA, VertexPointMapA>::Hit> b_hits;
+  d.a_to_b = internal::bounded_one_sided_hausdorff(a, vpm_a, tree_b, o.error_bound, a_hits);
+  d.b_to_a = internal::bounded_one_sided_hausdorff(b, vpm_b, tree_a, o.error_bound, b_hits);
   d.hausdorff = std::max(d.a_to_b, d.b_to_a);
-  const internal::Triangle_distance_tree<TriangleMeshA, VertexPointMapA> tree_a(a, vpm_a);
-  const internal::Triangle_distance_tree<TriangleMeshB, VertexPointMapB> tree_b(b, vpm_b);
-  d.mean = 0.5 * (internal::mean_distance(a, vpm_a, tree_b, o.samples) + internal::mean_distance(b, vpm_b, tree_a, o.samples));
+  d.mean = 0.5 * (internal::mean_distance(a, vpm_a, tree_b, a_hits, o.samples) +
+                  internal::mean_distance(b, vpm_b, tree_a, b_hits, o.samples));
   if (b_vertex_distances) {
-    auto vim = CGAL::get_initialized_vertex_index_map(b);
-    b_vertex_distances->assign(num_vertices(b), 0.);
-    for (auto v : vertices(b)) (*b_vertex_distances)[get(vim, v)] = tree_a.distance(get(vpm_b, v));
+    b_vertex_distances->resize(b_hits.size());
+    for (std::size_t v = 0; v < b_hits.size(); ++v) (*b_vertex_distances)[v] = b_hits[v].distance;
   }
   return d;
 }
