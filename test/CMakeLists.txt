@@ -141,6 +141,14 @@ if(TARGET daqm)
   add_test(NAME cli.evaluate_off_reference COMMAND daqm evaluate --quad ${CMAKE_CURRENT_BINARY_DIR}/arm_quad_poses/0003.obj ${arm})
   set_tests_properties(cli.evaluate_off_reference PROPERTIES FIXTURES_REQUIRED arm_quads
                        PASS_REGULAR_EXPRESSION "error: the quad mesh does not lie on reference pose 0: its vertex [0-9]+ is")
+  # A preview: the first and the last of the arm's 4 poses.
+  add_test(NAME cli.evaluate_some_poses COMMAND daqm evaluate --quad ${CMAKE_CURRENT_BINARY_DIR}/arm_quads.obj ${arm}
+           --evaluate-poses 2 --csv ${eval}_two.csv --quiet)
+  set_tests_properties(cli.evaluate_some_poses PROPERTIES FIXTURES_REQUIRED arm_quads FIXTURES_SETUP arm_eval_two
+                       PASS_REGULAR_EXPRESSION "worst ")
+  add_test(NAME cli.evaluate_some_poses_csv COMMAND ${CMAKE_COMMAND} -E cat ${eval}_two.csv)
+  set_tests_properties(cli.evaluate_some_poses_csv PROPERTIES FIXTURES_REQUIRED arm_eval_two
+                       PASS_REGULAR_EXPRESSION "\n0,[^\n]*0000.obj,.*\n1,[^\n]*0003.obj," FAIL_REGULAR_EXPRESSION "0001.obj|0002.obj|\n2,")
   add_test(NAME cli.remesh_evaluate COMMAND daqm remesh ${arm} --faces 400 --evaluate --report ${CMAKE_CURRENT_BINARY_DIR}/arm_remesh_eval.json)
   set_tests_properties(cli.remesh_evaluate PROPERTIES FIXTURES_REQUIRED arm PASS_REGULAR_EXPRESSION "worst ")
 endif()

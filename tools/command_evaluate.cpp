@@ -18,6 +18,7 @@ namespace {
 struct Evaluate_options : Pose_input {
   std::string quad, report, csv, colors;
   double max_distance = 0.01, error_bound = 1e-4;
+  std::size_t evaluated_poses = 0;  // 0: every pose
   int threads = 0;
   bool quiet = false;
 };
@@ -36,7 +37,21 @@ Mesh read_quad_mesh(const std::string& file) {
   return m;
 }
 
+/// k of the n poses, evenly spaced, the first and the last among them.
+std::vector<std::string> evenly_spaced(const std::vector<std::string>& files, std::size_t k) {
+  const std::size_t n = files.size();
+  if (k >= n) return files;
+  if (k == 1) return {files.front()};
+  std::vector<std::string> kept;
+  for (std::size_t j = 0; j < k; ++j) kept.push_back(files[(j * (n - 1) + (k - 1) / 2) / (k - 1)]);
+  return kept;
+}
+
 void run_evaluate(Evaluate_options& o) {
+  if (o.evaluated_poses > 0) {
+    if (o.is_gltf()) throw DAQM::Input_error(o.poses[0] + ": --evaluate-poses takes pose files, not a glTF file");
+    o.poses = evenly_spaced(DAQM::expand_pose_arguments(o.poses), o.evaluated_poses);
+  }
   const DAQM::Pose_set<> poses = o.read_poses(o.threads);
   const Mesh quad = read_quad_mesh(o.quad);
   Progress_line progress(!o.quiet);
@@ -91,6 +106,10 @@ void add_evaluate_command(CLI::App& app) {
       ->capture_default_str()->check(CLI::NonNegativeNumber);
   cmd->add_option("--error-bound", o->error_bound, "Error bound of the Hausdorff distances, relative to the bounding-box diagonal")
       ->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--evaluate-poses", o->evaluated_poses,
+                  "Only K of the pose files, evenly spaced, the first and the last among them (a preview of a long animation; "
+                  "rows are numbered among those read, their files named in --report and --csv)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--threads", o->threads, "Worker threads (0 = all cores; the result does not depend on it)")->capture_default_str()->check(CLI::NonNegativeNumber);
   cmd->add_flag("--quiet", o->quiet, "No progress line");
   cmd->callback([o] { run_evaluate(*o); });
