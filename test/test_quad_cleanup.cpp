@@ -192,6 +192,35 @@ TEST(QuadCleanup, UntanglingRaisesTheQuadsInEveryPoseGiven) {
   EXPECT_GE(DAQM::quad_shape_statistics(squashed_out, squashed_out.points()).scaled_jacobian_min, 0.2);
 }
 
+TEST(QuadCleanup, AFoldNoVertexMoveUnfoldsIsMendedByAChangeOfConnectivity) {
+  // Corner (2, 2) of a planar grid pushed to (3.6, 3.6), past the opposite
+  // corner (3, 3) of its quad, every other vertex pinned (its "face" names
+  // it, and the projection keeps it where it is): unfolding its quads needs
+  // it back below x + y = 5, 1.56 edges away, and the untangling moves a
+  // vertex at most one. Collapsing that quad's diagonal onto it leaves one
+  // vertex of valence 6 whose quads unfold within reach.
+  Grid g(6);
+  const std::uint32_t pushed = g.id(2, 2);
+  g.points[pushed] = Eigen::Vector3d(3.6, 3.6, 0.);
+  Work_mesh in = g.mesh();
+  auto face = in.add_property_map<Work_mesh::Vertex_index, std::uint32_t>("v:face", 0).first;
+  for (auto v : in.vertices()) face[v] = std::uint32_t(v);
+  const Cleanup::Projection pinned = [&](const Eigen::Vector3d& p, std::uint32_t& f, Eigen::Vector3d& on, Eigen::Vector3d& n) {
+    on = f == pushed ? Eigen::Vector3d(p.x(), p.y(), 0.) : g.points[f];
+    n = Eigen::Vector3d::UnitZ();
+  };
+  ASSERT_GE(DAQM::quad_shape_statistics(in, in.points()).folded_quads, 1u);
+  DAQM::Quad_cleanup_report report;
+  const Work_mesh out = Cleanup(in, pinned).untangling(0.2).run(0, report, false);
+  const DAQM::Quad_shape_statistics after = DAQM::quad_shape_statistics(out, out.points());
+  EXPECT_GE(report.mended_folds, 1u);
+  EXPECT_EQ(after.folded_quads, 0u);
+  EXPECT_GT(after.scaled_jacobian_min, 0.);
+  EXPECT_LT(out.number_of_faces(), in.number_of_faces());
+  EXPECT_EQ(euler(out), euler(in));
+  EXPECT_EQ(border_halfedges(out), border_halfedges(in));
+}
+
 TEST(QuadCleanup, FixedBoundaryAndTopologyOnSharedSets) {
   const std::string dir = shared_data_dir();
   if (dir.empty()) GTEST_SKIP() << "../shared/data is absent";

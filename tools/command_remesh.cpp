@@ -110,6 +110,7 @@ void run_remesh(Remesh_options& o) {
                     {"relaxed_vertices", c.relaxed_vertices}, {"settled_vertices", c.settled_vertices},
                     {"slid_boundary_vertices", c.slid_boundary_vertices},
                     {"untangled_vertices", c.untangled_vertices},
+                    {"mended_folds", c.mended_folds},
                     {"captured_points", c.captured_points},
                     {"valence_energy_before", c.valence_energy_before},
                     {"valence_energy_after", c.valence_energy_after}, {"reverted", c.reverted}};

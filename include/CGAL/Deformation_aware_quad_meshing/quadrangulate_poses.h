@@ -457,6 +457,7 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     report.cleanup.captured_points = relaxed.captured_points;
     report.cleanup.relaxed_vertices = relaxed.relaxed_vertices;
     report.cleanup.untangled_vertices = relaxed.untangled_vertices;
+    report.cleanup.mended_folds = relaxed.mended_folds;
     report.cleanup.slid_boundary_vertices = relaxed.slid_boundary_vertices;
     report.cleanup.reverted = report.cleanup.reverted || relaxed.reverted;
   }

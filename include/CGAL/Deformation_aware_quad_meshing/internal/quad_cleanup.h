@@ -39,6 +39,7 @@ struct Quad_cleanup_report {
   std::size_t settled_vertices = 0;    ///< vertices moved by projecting them again (onto sharp edges and corners)
   std::size_t slid_boundary_vertices = 0;  ///< boundary vertices slid along the boundary (edges evened out)
   std::size_t untangled_vertices = 0;  ///< vertices moved to raise the worst quad around them (`untangling`)
+  std::size_t mended_folds = 0;        ///< changes of connectivity at quads no move could unfold (`untangling`)
   long valence_energy_before = 0, valence_energy_after = 0;  ///< sum of (valence - 4)^2, interior vertices
   bool reverted = false;               ///< the result failed the topology check: the input was kept
 };
@@ -155,6 +156,11 @@ public:
       if (moved == 0) break;
     }
     untangle();
+    for (int pass = 0; pass < 3; ++pass) {  // a change can leave a fold beside it that another mends
+      const std::size_t mended = mend_folds(report);
+      report.mended_folds += mended;
+      if (mended == 0) break;
+    }
     report.untangled_vertices = end_untangling();
     Mesh out;
     if (!write_output(out)) {
@@ -1087,6 +1093,103 @@ private:
       }
     place(v, best_point, best_face);
     return best_point != was;
+  }
+
+  /// Where no move of one vertex unfolds a quad (a region shaped like a
+  /// triangle meshed by quads, where one corner must turn past 180 degrees;
+  /// a sliver across a strip), a change of connectivity can: each folded quad
+  /// tries collapsing either diagonal and turning each of its edges, the
+  /// vertices of the new quads are untangled, and the change is kept where
+  /// fewer quads around it are folded in the untangled poses (counted once
+  /// per pose), or as many and the sorted scaled Jacobians are raised (as in
+  /// `untangle_vertex()`), whatever it costs in valence: a
+  /// folded quad is worse than an irregular vertex. The changes' own checks
+  /// (link condition, fixed and boundary vertices untouched, the removed
+  /// surface kept within half an edge) stay.
+  std::size_t mend_folds(Quad_cleanup_report& report) {
+    if (!untangling()) return 0;
+    std::size_t mended = 0;
+    const std::size_t faces_before = m_face.size();
+    const auto refresh_poses = [&](std::uint32_t v) {  // where v is in the poses, after a change moved it
+      if (m_surface_face[v] != none) place(v, m_point[v], m_surface_face[v]);
+    };
+    for (std::uint32_t f = 0; f < faces_before; ++f) {
+      if (!m_face_alive[f] || worst_jacobian(m_face[f]) > 0.) continue;
+      const Quad q = m_face[f];
+      if (std::any_of(q.begin(), q.end(), [&](std::uint32_t v) { return m_captured[v] != 0; })) continue;
+      std::vector<Change> tries;
+      for (int k = 0; k < 2; ++k) tries.push_back({Kind::collapse, q[k], f, k});
+      for (int k = 0; k < 4; ++k) tries.push_back({Kind::rotation, q[k], f, k});
+      for (const Change& c : tries) {
+        if (!m_face_alive[f]) break;
+        // The region: the vertices of the quads around the quad's vertices
+        // and their neighbours (every vertex the change and its untangling move).
+        std::vector<std::uint32_t> region;
+        for (std::uint32_t v : q)
+          for (std::uint32_t w : neighbours(v))
+            for (std::uint32_t g : m_faces_of[w]) region.insert(region.end(), m_face[g].begin(), m_face[g].end());
+        std::sort(region.begin(), region.end());
+        region.erase(std::unique(region.begin(), region.end()), region.end());
+        const std::vector<double> before = jacobians_of(region);
+        const std::size_t mark = m_log.size();
+        if (apply(c, no_change + 1, report) == no_change) continue;
+        std::vector<std::uint32_t> touched;
+        std::vector<std::pair<std::uint32_t, double>> watched;
+        for (std::size_t k = mark; k < m_log.size(); ++k) {
+          if (m_log[k].type == Undo::face_removed)
+            for (const auto& w : m_watched[m_log[k].index]) watched.push_back(w);
+          if (m_log[k].type == Undo::face_added)
+            for (std::uint32_t v : m_log[k].quad) touched.push_back(v);
+        }
+        m_watched.resize(m_face.size());
+        for (std::size_t k = mark; k < m_log.size(); ++k)
+          if (m_log[k].type == Undo::face_added) m_watched[m_log[k].index] = watched;
+        std::sort(touched.begin(), touched.end());
+        touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+        // The untangling's moves are not logged: kept here, taken back first.
+        std::vector<std::pair<Eigen::Vector3d, std::uint32_t>> applied;
+        for (std::uint32_t v : touched) {
+          refresh_poses(v);
+          applied.push_back({m_point[v], m_surface_face[v]});
+        }
+        for (std::uint32_t v : touched)
+          if (!m_fixed[v] && m_surface_face[v] != none) untangle_vertex(v, m_untangle_start[v]);
+        std::vector<std::uint32_t> alive;
+        for (std::uint32_t v : region)
+          if (m_vertex_alive[v]) alive.push_back(v);
+        const std::vector<double> after = jacobians_of(alive);
+        const auto folded = [](const std::vector<double>& j) { return std::lower_bound(j.begin(), j.end(), 1e-12) - j.begin(); };
+        if (folded(after) < folded(before) || (folded(after) == folded(before) && raises(after, before))) {
+          m_log.clear();
+          m_counted.clear();
+          ++mended;
+          break;
+        }
+        for (std::size_t i = 0; i < touched.size(); ++i) {
+          m_point[touched[i]] = applied[i].first;
+          m_surface_face[touched[i]] = applied[i].second;
+        }
+        undo(mark, report);
+        for (std::uint32_t v : touched) refresh_poses(v);
+        for (std::uint32_t v : region) refresh_poses(v);
+      }
+    }
+    return mended;
+  }
+  /// The scaled Jacobians of the quads around `vertices` (each quad once) in
+  /// every untangled pose, worst first.
+  std::vector<double> jacobians_of(const std::vector<std::uint32_t>& vertices) const {
+    std::vector<std::uint32_t> faces;
+    for (std::uint32_t v : vertices) faces.insert(faces.end(), m_faces_of[v].begin(), m_faces_of[v].end());
+    std::sort(faces.begin(), faces.end());
+    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+    std::vector<double> j;
+    for (std::uint32_t g : faces) {
+      j.push_back(own_jacobian(m_face[g], m_point));
+      for (const auto& pose : m_pose_point) j.push_back(own_jacobian(m_face[g], pose));
+    }
+    std::sort(j.begin(), j.end());
+    return j;
   }
 
   /// The quad nearest to each of `m_capture`'s points, and its distance.
