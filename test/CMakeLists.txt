@@ -160,3 +160,13 @@ add_test(NAME consumer.find_package
          COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 1500 COST 1000 LABELS slow)
+
+# The examples run as documentation does: each checks its own result and fails with it.
+foreach(example extremal_metric_example power_mean_combiner)
+  if(TARGET ${example})
+    add_test(NAME example.${example} COMMAND ${example})
+  endif()
+endforeach()
+if(TARGET cross_field_render)
+  add_test(NAME example.cross_field_render COMMAND cross_field_render ${CMAKE_CURRENT_BINARY_DIR}/arm-cross.ply)
+endif()
