@@ -29,7 +29,7 @@ public:
   /// A nearest point, the triangle it is on, and its distance from the query.
   struct Hit {
     Point point;
-    Face face;
+    Face face{};
     double distance = 0.;
   };
 
