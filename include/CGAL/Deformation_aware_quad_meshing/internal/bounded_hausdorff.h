@@ -44,10 +44,7 @@ double bounded_one_sided_hausdorff(const MeshFrom& from, VpmFrom vpm_from, const
   using Point = typename Nearest::Point;
   using Vertex = typename boost::graph_traits<MeshFrom>::vertex_descriptor;
   const auto vim = CGAL::get_initialized_vertex_index_map(from);
-  auto point = [&](Vertex v) {
-    const auto& q = get(vpm_from, v);
-    return Point(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
-  };
+  auto point = [&](Vertex v) { return Nearest::as_point(get(vpm_from, v)); };
   vertex_hits.assign(num_vertices(from), Hit{});
   if (to.empty() || num_faces(from) == 0) return 0.;
 

@@ -42,6 +42,11 @@ public:
   Hit nearest(const Point& p, const Hit& hint) const {
     return hit(p, m_tree.closest_point_and_primitive(p, std::make_pair(hint.point, hint.face)));
   }
+  /// Any point type with x(), y(), z() as a query point.
+  template <typename AnyPoint>
+  static Point as_point(const AnyPoint& q) {
+    return {CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())};
+  }
   /// Distance from p to one triangle of the mesh.
   double distance_to(const Point& p, Face f) const {
     const auto h = halfedge(f, m_mesh);
@@ -53,10 +58,7 @@ private:
   using Primitive = CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VertexPointMap>;
   using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Distance_kernel, Primitive>>;
   template <typename Vertex>
-  Point point(Vertex v) const {
-    const auto& q = get(m_vpm, v);
-    return {CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z())};
-  }
+  Point point(Vertex v) const { return as_point(get(m_vpm, v)); }
   template <typename PointAndFace>
   static Hit hit(const Point& p, const PointAndFace& r) {
     return {r.first, r.second, std::sqrt(CGAL::squared_distance(p, r.first))};

@@ -867,9 +867,11 @@ private:
   /// worst first: moves are compared on the worst, then the next (leximin),
   /// so that a quad no move can mend, or a pose, does not stop the others
   /// around it from getting better.
-  std::vector<double> jacobians_around(std::uint32_t v) const {
+  std::vector<double> jacobians_around(std::uint32_t v) const { return jacobians_of_faces(m_faces_of[v]); }
+  /// The same for distinct quads `faces`.
+  std::vector<double> jacobians_of_faces(const std::vector<std::uint32_t>& faces) const {
     std::vector<double> j;
-    for (std::uint32_t f : m_faces_of[v]) {
+    for (std::uint32_t f : faces) {
       j.push_back(own_jacobian(m_face[f], m_point));
       for (const auto& pose : m_pose_point) j.push_back(own_jacobian(m_face[f], pose));
     }
@@ -1113,6 +1115,7 @@ private:
     const auto refresh_poses = [&](std::uint32_t v) {  // where v is in the poses, after a change moved it
       if (m_surface_face[v] != none) place(v, m_point[v], m_surface_face[v]);
     };
+    const auto folded = [](const std::vector<double>& j) { return std::lower_bound(j.begin(), j.end(), 1e-12) - j.begin(); };
     for (std::uint32_t f = 0; f < faces_before; ++f) {
       if (!m_face_alive[f] || worst_jacobian(m_face[f]) > 0.) continue;
       const Quad q = m_face[f];
@@ -1120,17 +1123,17 @@ private:
       std::vector<Change> tries;
       for (int k = 0; k < 2; ++k) tries.push_back({Kind::collapse, q[k], f, k});
       for (int k = 0; k < 4; ++k) tries.push_back({Kind::rotation, q[k], f, k});
+      // The region: the vertices of the quads around the quad's vertices and
+      // their neighbours (every vertex a change and its untangling move, and
+      // the same for every try: a change not kept is taken back whole).
+      std::vector<std::uint32_t> region;
+      for (std::uint32_t v : q)
+        for (std::uint32_t w : neighbours(v))
+          for (std::uint32_t g : m_faces_of[w]) region.insert(region.end(), m_face[g].begin(), m_face[g].end());
+      std::sort(region.begin(), region.end());
+      region.erase(std::unique(region.begin(), region.end()), region.end());
+      const std::vector<double> before = jacobians_of(region);
       for (const Change& c : tries) {
-        if (!m_face_alive[f]) break;
-        // The region: the vertices of the quads around the quad's vertices
-        // and their neighbours (every vertex the change and its untangling move).
-        std::vector<std::uint32_t> region;
-        for (std::uint32_t v : q)
-          for (std::uint32_t w : neighbours(v))
-            for (std::uint32_t g : m_faces_of[w]) region.insert(region.end(), m_face[g].begin(), m_face[g].end());
-        std::sort(region.begin(), region.end());
-        region.erase(std::unique(region.begin(), region.end()), region.end());
-        const std::vector<double> before = jacobians_of(region);
         const std::size_t mark = m_log.size();
         if (apply(c, no_change + 1, report) == no_change) continue;
         std::vector<std::uint32_t> touched;
@@ -1158,7 +1161,6 @@ private:
         for (std::uint32_t v : region)
           if (m_vertex_alive[v]) alive.push_back(v);
         const std::vector<double> after = jacobians_of(alive);
-        const auto folded = [](const std::vector<double>& j) { return std::lower_bound(j.begin(), j.end(), 1e-12) - j.begin(); };
         if (folded(after) < folded(before) || (folded(after) == folded(before) && raises(after, before))) {
           m_log.clear();
           m_counted.clear();
@@ -1170,8 +1172,7 @@ private:
           m_surface_face[touched[i]] = applied[i].second;
         }
         undo(mark, report);
-        for (std::uint32_t v : touched) refresh_poses(v);
-        for (std::uint32_t v : region) refresh_poses(v);
+        for (std::uint32_t v : touched) refresh_poses(v);  // the only vertices moved
       }
     }
     return mended;
@@ -1183,13 +1184,7 @@ private:
     for (std::uint32_t v : vertices) faces.insert(faces.end(), m_faces_of[v].begin(), m_faces_of[v].end());
     std::sort(faces.begin(), faces.end());
     faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
-    std::vector<double> j;
-    for (std::uint32_t g : faces) {
-      j.push_back(own_jacobian(m_face[g], m_point));
-      for (const auto& pose : m_pose_point) j.push_back(own_jacobian(m_face[g], pose));
-    }
-    std::sort(j.begin(), j.end());
-    return j;
+    return jacobians_of_faces(faces);
   }
 
   /// The quad nearest to each of `m_capture`'s points, and its distance.
