@@ -99,6 +99,42 @@ TEST(IntegerParametrization, OneWrongOffsetMakesADipoleThatTheFlowCancelsWithOne
   EXPECT_EQ(p.lattice.offset[interior], original);
 }
 
+TEST(IntegerParametrization, AFlowSteeredTowardMoreCellsKeepsMoreAndTowardFewerKeepsFewer) {
+  // Dipoles from wrong offsets, several per face pair: the flow cancels them
+  // all, steered or not; steered to twice the count it starts with, the weight
+  // goes against removals and no fewer cells are left than unsteered; to half
+  // of it, against additions and no more.
+  auto perturbed = [] {
+    Plane_lattice p(20, 0.1);
+    std::mt19937 random(7);
+    for (std::size_t e = 0; e < p.lattice.edge_vertices.size(); ++e) {
+      const Eigen::Vector3d a = p.problem->domain.reference_points[p.lattice.edge_vertices[e][0]];
+      if (p.lattice.feature[e] || a.x() < 0.15 || a.x() > 0.85 || a.y() < 0.15 || a.y() > 0.85 || random() % 4 != 0) continue;
+      p.lattice.offset[e] += random() % 2 ? Eigen::Vector2i(1, 0) : Eigen::Vector2i(0, -1);
+    }
+    return p;
+  };
+  auto cells_after = [](Plane_lattice& p, const DAQM::internal::Lattice_cell_target& target,
+                        DAQM::Integer_parametrization_report& r) {
+    DAQM::internal::cancel_residuals(p.problem->domain, p.lattice, r, 30., 200000, target);
+    return DAQM::internal::lattice_defects(p.problem->domain, p.lattice).cells;
+  };
+  Plane_lattice free_flow = perturbed(), more = perturbed(), fewer = perturbed();
+  ASSERT_GT(free_flow.singular_faces(), 20u);
+  const double start = DAQM::internal::lattice_defects(free_flow.problem->domain, free_flow.lattice).cells;
+  DAQM::Integer_parametrization_report r0, r_more, r_fewer;
+  const double unsteered = cells_after(free_flow, {}, r0);
+  const double steered_up = cells_after(more, {2. * start, 0.01}, r_more);
+  const double steered_down = cells_after(fewer, {0.5 * start, 0.01}, r_fewer);
+  EXPECT_EQ(r0.steered_moves, 0u);
+  EXPECT_GT(r_more.largest_steering, 0.);
+  EXPECT_LT(r_fewer.largest_steering, 0.);
+  EXPECT_GT(r_more.steered_moves, 0u);
+  EXPECT_GE(steered_up, unsteered);
+  EXPECT_LE(steered_down, unsteered);
+  for (const Plane_lattice* p : {&free_flow, &more, &fewer}) EXPECT_EQ(p->singular_faces(), 0u);
+}
+
 TEST(IntegerParametrization, SingularPointOfAQuarterTurnFaceIsWhereItsTwoChartsAgree) {
   // One face (0, 1, 2) whose matching turns a quarter on edge (1, 2): v2's
   // lattice seen from v0 through v1 and seen straight differ by that turn.
@@ -201,7 +237,7 @@ TEST(IntegerParametrization, SharedSetsHaveNoPositionSingularityAndFewIrregularV
     Mesh quad;
     const auto r = DAQM::quadrangulate_poses(
         poses.reference_mesh(), poses, quad,
-        DAQM::parameters::number_of_output_faces(3000.).extremal_combiner(DAQM::Reference_combiner()));
+        DAQM::parameters::number_of_output_faces(3000.).extremal_combiner(DAQM::Reference_combiner()).steered_face_count(true));
     const auto& ip = r.report.integer_parametrization;
     EXPECT_EQ(ip.position_singularities_after, 0u) << set << " (before: " << ip.position_singularities_before << ")";
     // Nearly every singular point sits on a corner of its face, where the
@@ -213,6 +249,10 @@ TEST(IntegerParametrization, SharedSetsHaveNoPositionSingularityAndFewIrregularV
     const std::size_t irregular = irregular_interior_vertices(quad);
     EXPECT_LT(double(irregular), 0.10 * double(quad.number_of_vertices()))
         << set << ": " << irregular << " of " << quad.number_of_vertices();
+    // The flow steered toward the face count (`steered_face_count`): the first attempt fits within
+    // 4 % (unsteered, the flow lost 4-16 % of the cells on the characters).
+    EXPECT_NEAR(double(r.report.attempt_faces.front()), 3000., 120.)
+        << set << ": attempts " << r.report.sizing_attempts() << ", lattice cells before the flow " << ip.lattice_cells_before;
   }
 }
 

@@ -98,7 +98,8 @@ void run_remesh(Remesh_options& o) {
                                     {"flipped_faces", ip.flipped_faces},
                                     {"singularities_off_corners_before", ip.singularities_off_corners_before},
                                     {"singularities_off_corners", ip.singularities_off_corners},
-                                    {"lattice_cells_before", ip.lattice_cells_before}, {"lattice_cells", ip.lattice_cells}};
+                                    {"lattice_cells_before", ip.lattice_cells_before}, {"lattice_cells", ip.lattice_cells},
+                                    {"steered_moves", ip.steered_moves}, {"largest_steering", ip.largest_steering}};
     const auto& x = r.extraction;
     j["extraction"] = {{"quads", x.quads}, {"triangles", x.triangles}, {"other_faces", x.other_faces},
                        {"collapsed_edges", x.collapsed_edges}, {"refused_collapses", x.refused_collapses},

@@ -104,7 +104,7 @@ struct Pipeline_options : Metric_choices, Pose_input {
   double faces = 1000., face_tolerance = 0.02, crease = 0., guidance_weight = 1., quads_around = 0., max_stretch = 4.;
   int threads = 0, iterations = 20, relax = 10;
   unsigned seed = 0;
-  bool quiet = false, no_cleanup = false;
+  bool quiet = false, no_cleanup = false, steer_count = false;
 };
 
 inline void add_pipeline_options(CLI::App* cmd, Pipeline_options& o) {
@@ -112,6 +112,8 @@ inline void add_pipeline_options(CLI::App* cmd, Pipeline_options& o) {
   cmd->add_option("--faces", o.faces, "Faces of the final quad mesh")->capture_default_str()->check(CLI::Range(1., 1e9));
   cmd->add_option("--face-tolerance", o.face_tolerance, "Relative distance of the face count from --faces at which the sizing stops")
       ->capture_default_str()->check(CLI::Range(0., 0.5));
+  cmd->add_flag("--steer-count", o.steer_count,
+                "Steer the integer step toward --faces so that the first sizing attempt fits (fewer attempts, a different mesh)");
   add_metric_choice_options(cmd, o);
   cmd->add_option("--guidance-weight", o.guidance_weight, "Weight of the guidance in the cross field, relative to smoothness")
       ->capture_default_str()->check(CLI::Range(0., 1e6));

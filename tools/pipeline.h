@@ -22,6 +22,7 @@ auto run_pipeline(const Pipeline_options& o, const Mesh& reference, const PoseRa
           .orientation_guidance(o.orientation_guidance())
           .number_of_output_faces(o.faces)
           .face_count_tolerance(o.face_tolerance)
+          .steered_face_count(o.steer_count)
           .quad_dominant(quad_dominant)
           .store_fields(store_fields)
           .crease_angle(o.crease)

@@ -15,6 +15,13 @@ namespace Deformation_aware_quad_meshing {
 
 namespace internal {
 
+/// A lattice cell count for `cancel_residuals()` to end near: within
+/// `cells` x (1 +- `band`). `cells` 0 leaves the flow unsteered.
+struct Lattice_cell_target {
+  double cells = 0.;
+  double band = 0.;
+};
+
 /// Moves residual units of the face sums along cheapest dual paths until they
 /// cancel: successive shortest paths of the min-cost flow of QuadriFlow
 /// (Huang et al. 2018), searched on faces x 4 unit directions so that the
@@ -36,9 +43,24 @@ namespace internal {
 /// still off its corners sends units of its own, to another such face or a
 /// boundary. Every move lowers the sum of |residual| plus the singular
 /// points' distances to their corners, so the loop ends.
+///
+/// Which partner a unit finds decides whether a half-row of cells is removed
+/// or added along its path (a unit b moved by a lattice displacement d changes
+/// the spanned area by b x d), and the long-edge penalty below falls on
+/// additions: unsteered, the flow removes 2-9 % of the position field's cells
+/// on organic shapes and none on smooth ones, with a noise of about 1.3 % (the
+/// sizing's noise: doc/extraction.md, "Where the face count is decided").
+/// With a `Lattice_cell_target`, each step also pays a weight per unit of
+/// spanned area it takes away (or adds, when the count is above): the weight
+/// follows, as the units are moved, how far the count is from a straight way
+/// from where it started to the target's band (proportional, a dead zone of
+/// 0.25 % of the target, at most 4 per half cell), so the count ends in the
+/// band and the steering is spread over the whole surface. A count that starts
+/// in the band and stays there is not steered at all.
 template <typename Domain>
 void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrization_report& report,
-                      double singular_penalty = 30., std::size_t max_settled = 200000) {
+                      double singular_penalty = 30., std::size_t max_settled = 200000,
+                      const Lattice_cell_target& count = Lattice_cell_target()) {
   const std::size_t nf = d.number_of_faces();
   const auto& T = d.triangles;
   const Lattice_defects before = lattice_defects(d, L);
@@ -50,6 +72,32 @@ void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrizati
   std::vector<Eigen::Vector2i> r(nf, Eigen::Vector2i::Zero());
   for (std::size_t f = 0; f < nf; ++f)
     if (!L.cross_singular[f]) r[f] = L.residual(T, f);
+  // Doubled integer area spanned by a face (0 for a cross-singular one or none), and the count as the flow goes.
+  auto spanned = [&](std::int64_t f) { return f < 0 || L.cross_singular[std::size_t(f)] ? 0 : L.integer_area(T, std::size_t(f)); };
+  double cells = before.cells;
+  double steering = 0.;  // > 0: a step pays this per doubled unit of area it removes; < 0: per unit it adds
+  const bool steered = count.cells > 0.;
+  const double low = count.cells * (1. - count.band), high = count.cells * (1. + count.band);
+  const double start_low = std::min(before.cells, low), start_high = std::max(before.cells, high);
+  auto steer = [&](std::size_t i) {
+    // The count may be anywhere between a floor and a ceiling that go
+    // straight from where it started (or the band, if it started inside) to
+    // the band's ends as the residuals are moved; singular points come after.
+    const double progress = std::min(1., double(i + 1) / double(nf));
+    const double floor = start_low + (low - start_low) * progress, ceiling = start_high + (high - start_high) * progress;
+    const double dead = 0.0025 * count.cells, unit = std::max(1., 0.01 * count.cells);
+    const double outside = cells < floor - dead ? floor - dead - cells : cells > ceiling + dead ? ceiling + dead - cells : 0.;
+    steering = std::clamp(3. * outside / unit, -4., 4.);
+    if (std::abs(steering) > std::abs(report.largest_steering)) report.largest_steering = steering;
+  };
+  auto steering_cost = [&](std::uint32_t e, const Eigen::Vector2i& delta, std::size_t f, std::int64_t g) {
+    if (steering == 0.) return 0.;
+    const int area_before = spanned(std::int64_t(f)) + spanned(g);
+    L.offset[e] += delta;
+    const int change = spanned(std::int64_t(f)) + spanned(g) - area_before;
+    L.offset[e] -= delta;
+    return steering > 0. ? steering * double(std::max(0, -change)) : -steering * double(std::max(0, change));
+  };
   const Eigen::Vector2i units[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
   auto unit_index = [&](const Eigen::Vector2i& w) { return w.x() == 1 ? 0 : w.y() == 1 ? 1 : w.x() == -1 ? 2 : 3; };
   // Along the lattice line of a feature edge only: the edge stays on it.
@@ -165,7 +213,7 @@ void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrizati
           if (singular_source && at_start && offset_after(f, e, delta) >= source_offset - 1e-9) continue;
           int slot = 0;
           const std::int64_t g = across(f, k, slot);
-          const double cost = c + change_cost(e, delta, f, g);
+          const double cost = c + change_cost(e, delta, f, g) + steering_cost(e, delta, f, g);
           if (g < 0) {
             // A boundary edge absorbs the unit: only f's sum changes.
             if (cost < goal_cost) { goal = s; goal_cost = cost; sink = {s, e, delta}; }
@@ -188,20 +236,29 @@ void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrizati
         r[source] -= leading_unit(r[source]);  // leave it: the extraction mends the face locally
         continue;
       }
-      // Apply the path: every crossed edge changes by its delta.
-      std::vector<std::size_t> faces_on_path;
+      // Apply the path: every crossed edge changes by its delta; only the
+      // faces on it change their sums and spanned areas.
+      std::vector<std::size_t> faces_on_path{std::size_t(goal) / 4, source};
+      for (std::uint32_t s = std::uint32_t(goal); visits.at(s).from.edge != no_edge; s = visits.at(s).from.state)
+        faces_on_path.push_back(visits.at(s).from.state / 4);
+      std::sort(faces_on_path.begin(), faces_on_path.end());
+      faces_on_path.erase(std::unique(faces_on_path.begin(), faces_on_path.end()), faces_on_path.end());
+      for (std::size_t f : faces_on_path) cells -= 0.5 * spanned(std::int64_t(f));
       if (sink.edge != no_edge) { L.offset[sink.edge] += sink.delta; ++report.edge_changes; }
       for (std::uint32_t s = std::uint32_t(goal);;) {
         const Step& step = visits.at(s).from;
         if (step.edge == no_edge) break;
         L.offset[step.edge] += step.delta;
         ++report.edge_changes;
-        faces_on_path.push_back(s / 4);
         s = step.state;
       }
-      faces_on_path.push_back(source);
-      for (std::size_t f : faces_on_path) r[f] = L.cross_singular[f] ? Eigen::Vector2i::Zero() : L.residual(T, f);
+      for (std::size_t f : faces_on_path) {
+        r[f] = L.cross_singular[f] ? Eigen::Vector2i::Zero() : L.residual(T, f);
+        cells += 0.5 * spanned(std::int64_t(f));
+      }
       ++report.unit_moves;
+      if (steering != 0.) ++report.steered_moves;
+      if (steered) steer(i);
       visits.clear();
     }
   }

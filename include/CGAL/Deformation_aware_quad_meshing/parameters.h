@@ -23,7 +23,7 @@ using Progress_callback = std::function<void(const std::string&, double)>;
   X(orientation_guidance) X(number_of_output_faces) X(quad_dominant) X(face_count_tolerance)              \
   X(hausdorff_error_bound) X(maximum_embedding_distance) X(store_vertex_distances) X(crease_angle)       \
   X(store_fields) X(quad_cleanup) X(relaxation_iterations) X(guidance_poses) X(quads_around_thin_parts) \
-  X(maximum_stretch)
+  X(maximum_stretch) X(steered_face_count)
 
 namespace internal_np {
 #define DAQM_PARAMETER_TAG(name) struct name##_t {};
@@ -118,6 +118,8 @@ DAQM_PARAMETER_FUNCTION(number_of_output_faces)
 DAQM_PARAMETER_FUNCTION(quad_dominant)
 /// Relative face-count error at which `quadrangulate_poses()` stops rescaling (default 0.02).
 DAQM_PARAMETER_FUNCTION(face_count_tolerance)
+/// Steer the integer step's flow toward the face count, so that the first sizing attempt fits (default false).
+DAQM_PARAMETER_FUNCTION(steered_face_count)
 /// Error bound of the Hausdorff distances of `evaluate_quad_mesh()`, relative to the bounding-box diagonal of pose 0 (default 1e-4).
 DAQM_PARAMETER_FUNCTION(hausdorff_error_bound)
 /// Largest distance of a quad vertex from pose 0 accepted by `evaluate_quad_mesh()` when it locates the mesh, relative to the bounding-box diagonal (default 0.01).

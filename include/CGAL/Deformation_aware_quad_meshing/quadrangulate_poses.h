@@ -137,6 +137,10 @@ Quad_embedding<TriangleMesh> embed_on_sheets(
 ///   \cgalParamNBegin{number_of_output_faces} quads wanted, default 1000 \cgalParamNEnd
 ///   \cgalParamNBegin{face_count_tolerance} relative error of the face count at which the lattice scale is kept,
 ///     default 0.02 (else the nearest of 16 attempts) \cgalParamNEnd
+///   \cgalParamNBegin{steered_face_count} steer the integer step's flow toward the face count (within half the
+///     tolerance), so that the first attempt nearly always fits: on the shared sets 46 attempts instead of 101 over 42
+///     runs, the quality sums as before; default `false` (meshes of under 600 quads on generated shapes moved beyond
+///     the bounds of six tests; doc/extraction.md, "Where the face count is decided") \cgalParamNEnd
 ///   \cgalParamNBegin{quad_dominant} keep the triangles the extraction leaves, default `false` (mended into quads) \cgalParamNEnd
 ///   \cgalParamNBegin{quad_cleanup} valence-lowering clean-up of the quads, default `true` \cgalParamNEnd
 ///   \cgalParamNBegin{maximum_stretch} cap s of the combined metric relative to pose 0's (its eigenvalues
@@ -173,6 +177,7 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
   const double target = internal::choose(np, internal_np::number_of_output_faces_t{}, 1000.);
   const bool quad_dominant = internal::choose(np, internal_np::quad_dominant_t{}, false);
   const double tolerance = internal::choose(np, internal_np::face_count_tolerance_t{}, 0.02);
+  const bool steered_count = internal::choose(np, internal_np::steered_face_count_t{}, false);
   const Progress_callback progress = internal::choose(np, internal_np::progress_callback_t{}, Progress_callback());
   const bool store_fields = internal::choose(np, internal_np::store_fields_t{}, false);
   const bool cleanup = internal::choose(np, internal_np::quad_cleanup_t{}, true);
@@ -366,7 +371,12 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     });
     if (!store_fields) internal::release(lattice.cross);  // nothing else reads the combed cross
     position.singular_faces = internal::position_singular_faces(problem.domain, lattice);
-    internal::cancel_residuals(problem.domain, lattice, integer);
+    // Steered, the flow is aimed at the target (within half the tolerance):
+    // the extraction and clean-up change the lattice's count by 0.3 to 2 %
+    // (measured on the shared sets), so the first attempt fits where the
+    // unsteered flow missed by up to 16 %.
+    internal::cancel_residuals(problem.domain, lattice, integer, 30., 200000,
+                               steered_count ? internal::Lattice_cell_target{target, 0.5 * tolerance} : internal::Lattice_cell_target{});
     internal::remove_flips(problem.domain, lattice, integer);
     internal::count_lattice_defects(problem.domain, lattice, integer);
     note("integer offsets");
@@ -450,7 +460,10 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
       if (surface.vertex_face_offsets[v] < surface.vertex_face_offsets[v + 1])
         reference_vertices.push_back({surface.reference_points[v], surface.vertex_faces[surface.vertex_face_offsets[v]]});
     best = internal::Quad_cleanup(best, project)
-               .capturing(std::move(reference_vertices), 0.5, field_options.threads)
+               .capturing(std::move(reference_vertices), 0.5, field_options.threads,
+                          [&](const Eigen::Vector3d& p, std::uint32_t face) {
+                            return sheets.closest(p, face).distance <= 1e-9 * surface.mesh_scale;
+                          })
                .sliding_on_boundary(slide)
                .untangling(0.2, untangled_poses.size() + 1, pose_positions)
                .run(relaxation, relaxed, false);

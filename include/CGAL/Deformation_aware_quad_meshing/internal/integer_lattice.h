@@ -39,6 +39,10 @@ struct Integer_parametrization_report {
   /// estimate). After it, about the quads the extraction makes; the flow's
   /// change is where the first sizing attempt's count leaves the target.
   double lattice_cells_before = 0., lattice_cells = 0.;
+  /// Unit moves made while the flow was steered toward a cell count (`Lattice_cell_target`), and the
+  /// largest steering weight it used (positive: removals of cells cost more; negative: additions).
+  std::size_t steered_moves = 0;
+  double largest_steering = 0.;
 };
 
 namespace internal {

@@ -86,12 +86,18 @@ public:
     return *this;
   }
 
+  /// Whether a point of the reference surface lies on the sheet of a face
+  /// (reached from it over the surface, not only near it in space).
+  using Same_sheet = std::function<bool(const Eigen::Vector3d& point, std::uint32_t face)>;
+
   /// `run()` ends by moving vertices onto those of `points` the quads miss by
-  /// more than `min_distance` mean edges (see `capture()`).
-  Quad_cleanup& capturing(std::vector<Surface_point> points, double min_distance, int threads) {
+  /// more than `min_distance` mean edges (see `capture()`), each only onto a
+  /// point on its own sheet when `same_sheet` is given.
+  Quad_cleanup& capturing(std::vector<Surface_point> points, double min_distance, int threads, Same_sheet same_sheet = {}) {
     m_capture = std::move(points);
     m_capture_distance = min_distance;
     m_threads = threads;
+    m_same_sheet = std::move(same_sheet);
     return *this;
   }
 
@@ -208,6 +214,7 @@ private:
   Boundary_slide m_boundary_slide;
   std::vector<Surface_point> m_capture;
   double m_capture_distance = 0.;
+  Same_sheet m_same_sheet;
   int m_threads = 1;
   double m_untangle_below = -2.;  // below every scaled Jacobian: no untangling
   std::size_t m_pose_count = 1;
@@ -822,6 +829,11 @@ private:
       for (std::uint32_t v : m_face[nearest_quad[i]])
         if (!m_fixed[v] && !stays[v] && (w == none || (m_point[v] - p).norm() < (m_point[w] - p).norm())) w = v;
       if (w == none || (m_point[w] - p).norm() > 1.5 * m_mean_edge) continue;
+      // The nearest quad may be of a part that only touches p's in pose 0 (a
+      // paw against a leg): its vertex, embedded on p's sheet, would drag its
+      // quads across the gap in the poses where the parts separate (the cat,
+      // reference metric, 4200 quads: edges 25 times longer in pose 5).
+      if (m_same_sheet && m_surface_face[w] != none && !m_same_sheet(p, m_surface_face[w])) continue;
       const Eigen::Vector3d was = m_point[w];
       const std::uint32_t was_face = m_surface_face[w];
       const std::vector<double> before = jacobians_around(w);
