@@ -241,9 +241,11 @@ void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrizati
       std::vector<std::size_t> faces_on_path{std::size_t(goal) / 4, source};
       for (std::uint32_t s = std::uint32_t(goal); visits.at(s).from.edge != no_edge; s = visits.at(s).from.state)
         faces_on_path.push_back(visits.at(s).from.state / 4);
-      std::sort(faces_on_path.begin(), faces_on_path.end());
-      faces_on_path.erase(std::unique(faces_on_path.begin(), faces_on_path.end()), faces_on_path.end());
-      for (std::size_t f : faces_on_path) cells -= 0.5 * spanned(std::int64_t(f));
+      if (steered) {  // the running count, each face once; unsteered, nothing reads it
+        std::sort(faces_on_path.begin(), faces_on_path.end());
+        faces_on_path.erase(std::unique(faces_on_path.begin(), faces_on_path.end()), faces_on_path.end());
+        for (std::size_t f : faces_on_path) cells -= 0.5 * spanned(std::int64_t(f));
+      }
       if (sink.edge != no_edge) { L.offset[sink.edge] += sink.delta; ++report.edge_changes; }
       for (std::uint32_t s = std::uint32_t(goal);;) {
         const Step& step = visits.at(s).from;
@@ -252,13 +254,13 @@ void cancel_residuals(const Domain& d, Integer_lattice& L, Integer_parametrizati
         ++report.edge_changes;
         s = step.state;
       }
-      for (std::size_t f : faces_on_path) {
-        r[f] = L.cross_singular[f] ? Eigen::Vector2i::Zero() : L.residual(T, f);
-        cells += 0.5 * spanned(std::int64_t(f));
-      }
+      for (std::size_t f : faces_on_path) r[f] = L.cross_singular[f] ? Eigen::Vector2i::Zero() : L.residual(T, f);
       ++report.unit_moves;
-      if (steering != 0.) ++report.steered_moves;
-      if (steered) steer(i);
+      if (steered) {
+        for (std::size_t f : faces_on_path) cells += 0.5 * spanned(std::int64_t(f));
+        if (steering != 0.) ++report.steered_moves;
+        steer(i);
+      }
       visits.clear();
     }
   }

@@ -139,8 +139,9 @@ Quad_embedding<TriangleMesh> embed_on_sheets(
 ///     default 0.02 (else the nearest of 16 attempts) \cgalParamNEnd
 ///   \cgalParamNBegin{steered_face_count} steer the integer step's flow toward the face count (within half the
 ///     tolerance), so that the first attempt nearly always fits: on the shared sets 46 attempts instead of 101 over 42
-///     runs, the quality sums as before; default `false` (meshes of under 600 quads on generated shapes moved beyond
-///     the bounds of six tests; doc/extraction.md, "Where the face count is decided") \cgalParamNEnd
+///     runs, the quality sums as before; default `false` (on by default, the meshes of six tests, most of them of
+///     500-600 quads on generated shapes, moved beyond their bounds; doc/extraction.md, "Where the face count is
+///     decided") \cgalParamNEnd
 ///   \cgalParamNBegin{quad_dominant} keep the triangles the extraction leaves, default `false` (mended into quads) \cgalParamNEnd
 ///   \cgalParamNBegin{quad_cleanup} valence-lowering clean-up of the quads, default `true` \cgalParamNEnd
 ///   \cgalParamNBegin{maximum_stretch} cap s of the combined metric relative to pose 0's (its eigenvalues
