@@ -87,6 +87,34 @@ TEST(Evaluation, HausdorffIsCgalsBoundedErrorOneWithinTheBound) {
   }
 }
 
+TEST(Evaluation, NearestPointOnATriangleIsCgalsAlsoOnDegenerateTriangles) {
+  // Points all around triangles of every shape, and triangles that are
+  // segments or points, against CGAL's squared distance to a Triangle_3 (or
+  // Segment_3, Point_3 for the degenerate ones).
+  using K = CGAL::Epick;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-2., 2.);
+  auto random_point = [&] { return Point(u(rng), u(rng), u(rng)); };
+  for (int shape = 0; shape < 4; ++shape)
+    for (int k = 0; k < 200; ++k) {
+      const Point a = random_point(), b = shape == 3 ? a : random_point();
+      const Point c = shape == 0 ? random_point() : shape == 1 ? CGAL::midpoint(a, b) : shape == 2 ? a + 3. * (b - a) : a;
+      for (int q = 0; q < 20; ++q) {
+        const Point p = random_point();
+        const Point n = DAQM::internal::nearest_point_on_triangle(p, a, b, c);
+        double expected = 0.;
+        if (shape == 0) expected = CGAL::squared_distance(p, K::Triangle_3(a, b, c));
+        else if (shape == 3) expected = CGAL::squared_distance(p, a);
+        else expected = CGAL::squared_distance(p, shape == 1 ? K::Segment_3(a, b) : K::Segment_3(a, c));
+        ASSERT_NEAR(CGAL::squared_distance(p, n), expected, 1e-12 * (1. + expected)) << "shape " << shape << " trial " << k;
+        if (shape == 0) {  // and the point is on the triangle
+          const K::Vector_3 normal = CGAL::cross_product(b - a, c - a);
+          ASSERT_NEAR((n - a) * normal, 0., 1e-10 * std::sqrt(normal.squared_length()));
+        }
+      }
+    }
+}
+
 TEST(Evaluation, CornerAnglesAndScaledJacobiansOfGrids) {
   const Mesh square = make_quad_grid(6);
   const DAQM::Quad_shape_statistics s = DAQM::quad_shape_statistics(square, square.points());

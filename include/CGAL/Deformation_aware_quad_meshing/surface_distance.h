@@ -49,36 +49,39 @@ using Distance_mesh = CGAL::Surface_mesh<Distance_kernel::Point_3>;
 /// each triangle is cut into m x m similar sub-triangles (m from its share of
 /// `samples`) and the distance is taken at their centroids, each query
 /// starting from the last one's hit (from that of the triangle's first corner,
-/// in `vertex_hits`). PMP's random sampling is not used here because it draws
-/// the point inside each triangle from CGAL's global default generator,
-/// whatever the seed: neither reproducible nor safe when poses run in
-/// parallel.
+/// in `vertex_hits`). Not the vertex rule on the same subdivision, which
+/// would reuse those hits: the corners of a deformed quad mesh lie on the
+/// pose, so it underestimated the mean by 5-7 % at the default samples
+/// (centroids: 1.3-2 %, against 80 000 samples; samba, cat, horse).
+/// PMP's random sampling is not used here because it draws the point inside
+/// each triangle from CGAL's global default generator, whatever the seed:
+/// neither reproducible nor safe when poses run in parallel.
 template <typename TriangleMesh, typename VertexPointMap, typename Nearest>
 double mean_distance(const TriangleMesh& from, VertexPointMap vpm, const Nearest& to,
                      const std::vector<typename Nearest::Hit>& vertex_hits, std::size_t samples) {
   const auto vim = CGAL::get_initialized_vertex_index_map(from);
-  std::vector<std::array<Eigen::Vector3d, 3>> triangles;
-  std::vector<std::size_t> first_corner;
-  std::vector<double> areas;
-  double total = 0.;
-  for (auto f : faces(from)) {
-    std::array<Eigen::Vector3d, 3> t;
+  // Two passes over the faces (the total area first) instead of arrays of
+  // their corners, which cost page faults in every pose.
+  std::array<Eigen::Vector3d, 3> t;
+  std::size_t first_corner = 0;
+  auto read = [&](auto f) {
     int k = 0;
     for (auto v : CGAL::vertices_around_face(halfedge(f, from), from)) {
-      if (k == 0) first_corner.push_back(get(vim, v));
+      if (k == 3) break;
+      if (k == 0) first_corner = get(vim, v);
       t[k++] = to_eigen(get(vpm, v));
     }
-    areas.push_back(0.5 * (t[1] - t[0]).cross(t[2] - t[0]).norm());
-    triangles.push_back(t);
-    total += areas.back();
-  }
+    return 0.5 * (t[1] - t[0]).cross(t[2] - t[0]).norm();
+  };
+  double total = 0.;
+  for (auto f : faces(from)) total += read(f);
   if (!(total > 0.) || to.empty()) return 0.;
   double sum = 0.;
-  for (std::size_t f = 0; f < triangles.size(); ++f) {
-    const auto& t = triangles[f];
-    const int m = std::max(1, int(std::lround(std::sqrt(double(samples) * areas[f] / total))));
+  for (auto f : faces(from)) {
+    const double area = read(f);
+    const int m = std::max(1, int(std::lround(std::sqrt(double(samples) * area / total))));
     const Eigen::Vector3d du = (t[1] - t[0]) / m, dv = (t[2] - t[0]) / m;
-    typename Nearest::Hit hint = vertex_hits[first_corner[f]];
+    typename Nearest::Hit hint = vertex_hits[first_corner];
     auto distance = [&](const Eigen::Vector3d& p) {
       hint = to.nearest(Distance_kernel::Point_3(p.x(), p.y(), p.z()), hint);
       return hint.distance;
@@ -90,7 +93,7 @@ double mean_distance(const TriangleMesh& from, VertexPointMap vpm, const Nearest
         face_sum += distance(corner + (du + dv) / 3.);  // centroid of the upright sub-triangle
         if (i + j + 1 < m) face_sum += distance(corner + 2. * (du + dv) / 3.);  // the inverted one beside it
       }
-    sum += areas[f] * face_sum / double(m * m);
+    sum += area * face_sum / double(m * m);
   }
   return sum / total;
 }
