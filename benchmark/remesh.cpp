@@ -96,8 +96,9 @@ int main(int argc, char** argv) {
   // The scanned gargoyle and its subdivisions, one pose, each count unsteered
   // and steered, before the arm: QuadriFlow does not finish the 850k arm
   // within the driver's 15 minutes.
-  const char* data_env = std::getenv("DAQM_DATA_DIR");
-  const std::string gargoyle_file = std::string(data_env ? data_env : DAQM_DEFAULT_DATA_DIR) + "/scans/gargoyle.obj";
+  const char* env = std::getenv("DAQM_DATA_DIR");
+  const std::string dir = env ? env : DAQM_DEFAULT_DATA_DIR;
+  const std::string gargoyle_file = dir + "/scans/gargoyle.obj";
   Mesh gargoyle;
   const bool have_gargoyle = large && std::filesystem::exists(gargoyle_file) && CGAL::IO::read_polygon_mesh(gargoyle_file, gargoyle) &&
                              CGAL::is_triangle_mesh(gargoyle);
@@ -125,8 +126,6 @@ int main(int argc, char** argv) {
     row("arm, Loop x" + std::to_string(iterations), single, 10000., "reference");
   }
   if (!sets) return 0;
-  const char* env = std::getenv("DAQM_DATA_DIR");
-  const std::string dir = env ? env : DAQM_DEFAULT_DATA_DIR;
   if (!std::filesystem::is_directory(dir)) {
     std::printf("(%s absent: shared pose sets skipped)\n", dir.c_str());
     return 0;

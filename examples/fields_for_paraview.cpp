@@ -55,9 +55,11 @@ int main(int argc, char** argv) {
     }
   }
   auto density = mesh.add_property_map<Mesh::Face_index, double>("f:density").first;
+  double smallest = std::numeric_limits<double>::infinity();  // the metric's smallest tangent eigenvalue, for the check
   for (Mesh::Face_index f : mesh.faces()) {
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> e(metric[f]);  // a world tensor: 0 along the normal
     density[f] = std::sqrt(std::max(e.eigenvalues()(1), 0.) * std::max(e.eigenvalues()(2), 0.));
+    smallest = std::min(smallest, e.eigenvalues()(1));
   }
   if (!CGAL::IO::write_PLY(file, mesh, CGAL::parameters::use_binary_mode(true))) {  // binary: every bit kept
     std::cerr << file << ": cannot be written\n";
@@ -98,11 +100,6 @@ int main(int argc, char** argv) {
   }
   // A cell of the lattice is h long in the metric; in space its longest side
   // is h over the square root of the metric's smallest eigenvalue.
-  double smallest = std::numeric_limits<double>::infinity();
-  for (Mesh::Face_index f : mesh.faces()) {
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> e(metric[f]);
-    smallest = std::min(smallest, e.eigenvalues()(1));
-  }
   const double longest_cell = position_report.lattice_scale / std::sqrt(smallest);
   std::cout << "read back " << (same ? "identical" : "DIFFERENT") << "; crosses tangent within " << worst_tangent << "; lattice points at most " << farthest_lattice_point
             << " from their vertices (longest cell " << longest_cell << ")\n";
