@@ -382,100 +382,104 @@ void remove_flips(const Domain& d, Integer_lattice& L, Integer_parametrization_r
   }
 }
 
-/// The lattice points re-solved with the integer offsets fixed: least squares
-/// sum over edges |q_b - q_a - B_a t_ab|^2 (B_a = h times a's g-cross, so the
-/// norm is the metric's scaled to lattice units) plus a weak pull
-/// (`anchor`) to the position field's points, which fixes the translation.
-/// The result is a lattice as even as the metric allows, with every cluster of
-/// same-point vertices at one point.
-///
-/// The normal equations (anchor I + the edges' graph Laplacian) x = rhs are
-/// solved by Jacobi-preconditioned conjugate gradients without forming the
-/// matrix: at 844k triangles its triplets and sparse copies were 130 MB of the
-/// peak. The three coordinates iterate together, each stopping on its own
-/// residual as Eigen's ConjugateGradient does column by column. The product is
-/// a gather per vertex, so its result does not depend on the thread count.
+/// The lattice points re-solved with the integer offsets fixed, each in its
+/// own vertex's tangent plane: q_v = p_v + B_v d_v with two unknowns d_v (lattice
+/// units) per vertex, least squares over edges of the offset's residual
+/// P_e (q_b - q_a - B_a t_ab) in the plane of the edge's mean normal (P_e
+/// projects it there), plus a weak pull (`anchor` times the squared distance)
+/// to the position field's points, which fixes the phase. Unlike a solve for free
+/// points in space, whose edge targets are tangent steps only, it does not
+/// take chords: on a part a few cells around (a hand, an ear) free points sank
+/// a cell into it and slid off its tip (QuadriFlow's fixed-offset solve also
+/// keeps each point in a tangent plane, of a representative vertex).
+/// Jacobi-preconditioned conjugate gradients on the 2 x 2 blocks, without
+/// forming the matrix; every product is a gather per vertex and every sum runs
+/// in vertex order, so the result does not depend on the thread count.
 template <typename Domain>
 std::vector<Eigen::Vector3d> solve_positions_with_offsets(const Domain& d, const Integer_lattice& L,
-                                                          std::vector<Eigen::Vector3d> q, double anchor = 0.01,
-                                                          int iterations = 200, double tolerance = 1e-8) {
-  using Column3 = Eigen::Array3d;
-  const std::size_t nv = d.number_of_vertices();
-  const Grouped<std::uint32_t> neighbours(nv, [&](const auto& put) {
-    for (const auto& ev : L.edge_vertices) { put(ev[0], ev[1]); put(ev[1], ev[0]); }
+                                                          const std::vector<Eigen::Vector3d>& q, double anchor = 0.01,
+                                                          int iterations = 400, double tolerance = 1e-8) {
+  using Vector2 = Eigen::Vector2d;
+  using Matrix2 = Eigen::Matrix2d;
+  const std::size_t nv = d.number_of_vertices(), ne = L.edge_vertices.size();
+  const std::vector<Eigen::Vector3d>& p = d.reference_points;
+  const Incident_edges vertex_edges = incident_edges(L.edge_vertices, nv);
+  // The plane each edge's residual is measured in (the lattice's own normals:
+  // the domain's are released by now); none across a fold whose two normals
+  // cancel.
+  std::vector<Eigen::Vector3d> edge_normal(ne);
+  parallel_for_each_index(ne, 0, [&](std::size_t e) {
+    auto normal = [&](std::uint32_t v) { return L.basis[v].col(0).cross(L.basis[v].col(1)).normalized(); };
+    const Eigen::Vector3d m = normal(L.edge_vertices[e][0]) + normal(L.edge_vertices[e][1]);
+    const double n = m.norm();
+    edge_normal[e] = n > 1e-3 ? Eigen::Vector3d(m / n) : Eigen::Vector3d::Zero();
   });
-  // Four vectors, not six: the right-hand side becomes the residual in place
-  // and the preconditioned residual is recomputed where read (the same
-  // numbers; 20 MB less at 844k triangles, at the pipeline's peak).
-  // q is taken by value, so that a caller done with it can move it in: it becomes the first iterate.
-  std::vector<Eigen::Vector3d> r(nv), p(nv), Ap(nv);
-  std::vector<Eigen::Vector3d>& rhs = r;
-  for (std::size_t v = 0; v < nv; ++v) rhs[v] = anchor * q[v];
-  std::vector<Eigen::Vector3d> x = std::move(q);
-  for (std::size_t e = 0; e < L.edge_vertices.size(); ++e) {
-    const std::uint32_t a = L.edge_vertices[e][0], b = L.edge_vertices[e][1];
-    const Eigen::Vector3d target = L.basis[a] * L.offset[e].cast<double>();
-    rhs[a] -= target;
-    rhs[b] += target;
-  }
-  auto diagonal = [&](std::size_t v) { return anchor + double(neighbours[v].size()); };
-  auto preconditioned = [&](std::size_t v) -> Eigen::Vector3d { return r[v] / diagonal(v); };
-  auto apply = [&](const std::vector<Eigen::Vector3d>& in, std::vector<Eigen::Vector3d>& out) {
+  auto in_plane = [&](std::size_t e, const Eigen::Vector3d& x) -> Eigen::Vector3d {
+    return x - edge_normal[e].dot(x) * edge_normal[e];
+  };
+  auto gram = [&](std::size_t v) -> Matrix2 { return L.basis[v].transpose() * L.basis[v]; };
+  std::vector<Matrix2> inverse_diagonal(nv);
+  std::vector<Vector2> b(nv), x(nv);
+  parallel_for_each_index(nv, 0, [&](std::size_t v) {
+    const Matrix2 G = gram(v);
+    const double floor = 1e-9 * (G.trace() > 0. ? G.trace() : 1.);  // a vertex without a lattice stays put
+    Matrix2 D = anchor * G + floor * Matrix2::Identity();
+    const Eigen::Vector3d to_q = q[v] - p[v];
+    const Vector2 start = (G + floor * Matrix2::Identity()).ldlt().solve(L.basis[v].transpose() * to_q);
+    Vector2 rhs = anchor * G * start;
+    for (std::uint32_t e : vertex_edges[v]) {
+      const std::uint32_t a = L.edge_vertices[e][0], c = L.edge_vertices[e][1];
+      const double sign = v == a ? -1. : 1.;
+      Eigen::Matrix<double, 3, 2> PB;
+      for (int k = 0; k < 2; ++k) PB.col(k) = in_plane(e, L.basis[v].col(k));
+      D += PB.transpose() * PB;
+      const Eigen::Vector3d c_e = in_plane(e, p[c] - p[a] - L.basis[a] * L.offset[e].cast<double>());
+      rhs -= sign * (PB.transpose() * c_e);
+    }
+    inverse_diagonal[v] = D.inverse();
+    b[v] = rhs;
+    x[v] = start;
+  });
+  auto apply = [&](const std::vector<Vector2>& in, std::vector<Vector2>& out) {
     parallel_for_each_index(nv, 0, [&](std::size_t v) {
-      Eigen::Vector3d s = diagonal(v) * in[v];
-      for (std::uint32_t u : neighbours[v]) s -= in[u];
+      Vector2 s = anchor * (gram(v) * in[v]);
+      for (std::uint32_t e : vertex_edges[v]) {
+        const std::uint32_t a = L.edge_vertices[e][0], c = L.edge_vertices[e][1];
+        const double sign = v == a ? -1. : 1.;
+        const Eigen::Vector3d w = in_plane(e, L.basis[c] * in[c] - L.basis[a] * in[a]);
+        s += sign * (L.basis[v].transpose() * w);
+      }
       out[v] = s;
     });
   };
-  auto dot = [&](const std::vector<Eigen::Vector3d>& u, const std::vector<Eigen::Vector3d>& w) {
-    Column3 s = Column3::Zero();
-    for (std::size_t v = 0; v < nv; ++v) s += u[v].array() * w[v].array();
+  auto dot = [&](const std::vector<Vector2>& u, const std::vector<Vector2>& w) {
+    double s = 0.;
+    for (std::size_t v = 0; v < nv; ++v) s += u[v].dot(w[v]);
     return s;
   };
-  auto dot_preconditioned = [&] {
-    Column3 s = Column3::Zero();
-    for (std::size_t v = 0; v < nv; ++v) s += r[v].array() * preconditioned(v).array();
-    return s;
-  };
-  const Column3 rhs_norm2 = dot(rhs, rhs);
-  apply(x, Ap);
-  for (std::size_t v = 0; v < nv; ++v) r[v] -= Ap[v];  // the residual, in the right-hand side's place
-  const Column3 threshold = (tolerance * tolerance * rhs_norm2).max(std::numeric_limits<double>::min());
-  // A coordinate whose right-hand side is zero has the solution zero.
-  for (int c = 0; c < 3; ++c)
-    if (rhs_norm2[c] == 0.) for (auto& xv : x) xv[c] = 0.;
-  Eigen::Array<bool, 3, 1> active = dot(r, r) >= threshold && rhs_norm2 > 0.;
-  for (std::size_t v = 0; v < nv; ++v) p[v] = preconditioned(v);
-  Column3 r_dot_z = dot_preconditioned();
-  for (int i = 0; i < iterations && active.any(); ++i) {
-    apply(p, Ap);
-    const Column3 pAp = dot(p, Ap);
-    Column3 alpha = Column3::Zero();
-    for (int c = 0; c < 3; ++c) if (active[c]) alpha[c] = r_dot_z[c] / pAp[c];
-    // The vector updates per vertex in parallel; the sums stay sequential in
-    // vertex order (the same numbers from any thread count), the two of the
-    // new residual in one pass.
+  std::vector<Vector2> r(nv), z(nv), dir(nv), Ad(nv);
+  apply(x, Ad);
+  for (std::size_t v = 0; v < nv; ++v) { r[v] = b[v] - Ad[v]; z[v] = inverse_diagonal[v] * r[v]; dir[v] = z[v]; }
+  const double threshold = std::max(tolerance * tolerance * dot(b, b), std::numeric_limits<double>::min());
+  double rz = dot(r, z);
+  for (int i = 0; i < iterations && dot(r, r) >= threshold; ++i) {
+    apply(dir, Ad);
+    const double dAd = dot(dir, Ad);
+    if (!(dAd > 0.)) break;
+    const double alpha = rz / dAd;
     parallel_for_each_index(nv, 0, [&](std::size_t v) {
-      x[v].array() += alpha * p[v].array();
-      r[v].array() -= alpha * Ap[v].array();
+      x[v] += alpha * dir[v];
+      r[v] -= alpha * Ad[v];
+      z[v] = inverse_diagonal[v] * r[v];
     });
-    Column3 r_norm2 = Column3::Zero(), next = Column3::Zero();
-    for (std::size_t v = 0; v < nv; ++v) {
-      r_norm2 += r[v].array() * r[v].array();
-      next += r[v].array() * preconditioned(v).array();
-    }
-    for (int c = 0; c < 3; ++c) active[c] = active[c] && !(r_norm2[c] < threshold[c]);
-    if (!active.any()) break;
-    Column3 beta = Column3::Zero();
-    for (int c = 0; c < 3; ++c) if (active[c]) beta[c] = next[c] / r_dot_z[c];
-    r_dot_z = next;
-    parallel_for_each_index(nv, 0, [&](std::size_t v) {
-      const Eigen::Vector3d z = preconditioned(v);
-      for (int c = 0; c < 3; ++c)
-        if (active[c]) p[v][c] = z[c] + beta[c] * p[v][c];
-    });
+    const double next = dot(r, z);
+    const double beta = next / rz;
+    rz = next;
+    parallel_for_each_index(nv, 0, [&](std::size_t v) { dir[v] = z[v] + beta * dir[v]; });
   }
-  return x;
+  std::vector<Eigen::Vector3d> points(nv);
+  parallel_for_each_index(nv, 0, [&](std::size_t v) { points[v] = p[v] + L.basis[v] * x[v]; });
+  return points;
 }
 
 } // namespace internal

@@ -254,7 +254,8 @@ private:
   }
 
   /// The mean lattice point of a cluster on a strongly convex part lies
-  /// inside the surface (the re-solved lattice takes chords there): raised
+  /// inside the surface (each member's point is on its own tangent plane, and
+  /// their mean below the surface they span): raised
   /// along the members' mean normal to the height of their mean point, so that
   /// the nearest of their triangles lies under it and not beside it. Without
   /// it, on a ridge a cell or two across (samba's hand on the hip) the point

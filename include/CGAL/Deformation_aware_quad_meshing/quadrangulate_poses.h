@@ -384,7 +384,7 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     lattice.release_flow_data();
     std::vector<Eigen::Vector3d> q_even;
     internal::with_threads(field_options.threads,
-                           [&] { q_even = internal::solve_positions_with_offsets(problem.domain, lattice, std::move(q)); });
+                           [&] { q_even = internal::solve_positions_with_offsets(problem.domain, lattice, q); });
     internal::release(lattice.basis);
     internal::release(q);
     Extraction_report extraction;
