@@ -225,6 +225,33 @@ TEST(IntegerParametrization, NoPositionSingularityLeftOnSphereTorusAndOpenCylind
   }
 }
 
+TEST(IntegerParametrization, ReSolvedLatticePointsStayInTheirTangentPlanesOnASphereAFewCellsAround) {
+  // Each re-solved point lies in its vertex's tangent plane, so on the unit
+  // sphere it is never inside, and a point t away from its vertex is
+  // sqrt(1 + t^2) - 1 outside. Free in space (the solve before 2026-12-22)
+  // the points sank up to a quarter of a cell inside on this sphere (and a
+  // cell into samba's hand).
+  const Poses poses(make_sphere(1., 3));
+  for (double faces : {100., 200.}) {
+    Mesh quad;
+    const auto r = DAQM::quadrangulate_poses(poses.reference_mesh(), poses, quad, static_options(faces).store_fields(true));
+    const double h = r.report.position_field.lattice_scale;
+    const auto& fields = r.fields;
+    ASSERT_EQ(fields.lattice_point.size(), fields.points.size());
+    double farthest = 0., lowest = 1e300, highest = -1e300;
+    for (std::size_t v = 0; v < fields.points.size(); ++v) {
+      const double t = (fields.lattice_point[v] - fields.points[v]).norm();
+      const double height = fields.lattice_point[v].norm() - fields.points[v].norm();
+      farthest = std::max(farthest, t / h);
+      lowest = std::min(lowest, height / h);
+      highest = std::max(highest, (height - (std::sqrt(1. + t * t) - 1.)) / h);
+    }
+    EXPECT_LT(farthest, 1.2) << faces;        // a lattice point of its own cell or the next
+    EXPECT_GT(lowest, -0.01) << faces;        // never inside
+    EXPECT_LT(highest, 0.05) << faces;        // no higher than its tangent plane
+  }
+}
+
 TEST(IntegerParametrization, TorusIsAlmostAllRegular) {
   const Poses poses(make_torus(1., 0.4, 90, 36));
   Mesh quad;

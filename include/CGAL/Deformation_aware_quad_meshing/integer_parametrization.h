@@ -407,47 +407,47 @@ std::vector<Eigen::Vector3d> solve_positions_with_offsets(const Domain& d, const
   // The plane each edge's residual is measured in (the lattice's own normals:
   // the domain's are released by now); none across a fold whose two normals
   // cancel.
-  std::vector<Eigen::Vector3d> edge_normal(ne);
-  parallel_for_each_index(ne, 0, [&](std::size_t e) {
-    auto normal = [&](std::uint32_t v) { return L.basis[v].col(0).cross(L.basis[v].col(1)).normalized(); };
+  auto normal = [&](std::uint32_t v) -> Eigen::Vector3d { return L.basis[v].col(0).cross(L.basis[v].col(1)).normalized(); };
+  auto in_plane_of = [&](std::size_t e) {
     const Eigen::Vector3d m = normal(L.edge_vertices[e][0]) + normal(L.edge_vertices[e][1]);
     const double n = m.norm();
-    edge_normal[e] = n > 1e-3 ? Eigen::Vector3d(m / n) : Eigen::Vector3d::Zero();
-  });
-  auto in_plane = [&](std::size_t e, const Eigen::Vector3d& x) -> Eigen::Vector3d {
-    return x - edge_normal[e].dot(x) * edge_normal[e];
+    const Eigen::Vector3d unit = n > 1e-3 ? Eigen::Vector3d(m / n) : Eigen::Vector3d::Zero();
+    return [unit](const auto& x) { return (x - unit * (unit.transpose() * x)).eval(); };
   };
-  auto gram = [&](std::size_t v) -> Matrix2 { return L.basis[v].transpose() * L.basis[v]; };
-  std::vector<Matrix2> inverse_diagonal(nv);
+  // The normal matrix in 2 x 2 blocks: per vertex its diagonal block, per
+  // edge (a, c) the block B_a^T P_e B_c that couples them.
+  std::vector<Matrix2> coupling(ne);
+  parallel_for_each_index(ne, 0, [&](std::size_t e) {
+    const auto in_plane = in_plane_of(e);
+    coupling[e] = in_plane(L.basis[L.edge_vertices[e][0]]).transpose() * in_plane(L.basis[L.edge_vertices[e][1]]);
+  });
+  std::vector<Matrix2> diagonal(nv), inverse_diagonal(nv);
   std::vector<Vector2> b(nv), x(nv);
   parallel_for_each_index(nv, 0, [&](std::size_t v) {
-    const Matrix2 G = gram(v);
+    const Matrix2 G = L.basis[v].transpose() * L.basis[v];
     const double floor = 1e-9 * (G.trace() > 0. ? G.trace() : 1.);  // a vertex without a lattice stays put
     Matrix2 D = anchor * G + floor * Matrix2::Identity();
-    const Eigen::Vector3d to_q = q[v] - p[v];
-    const Vector2 start = (G + floor * Matrix2::Identity()).ldlt().solve(L.basis[v].transpose() * to_q);
+    const Vector2 start = (G + floor * Matrix2::Identity()).ldlt().solve(L.basis[v].transpose() * (q[v] - p[v]));
     Vector2 rhs = anchor * G * start;
     for (std::uint32_t e : vertex_edges[v]) {
       const std::uint32_t a = L.edge_vertices[e][0], c = L.edge_vertices[e][1];
-      const double sign = v == a ? -1. : 1.;
-      Eigen::Matrix<double, 3, 2> PB;
-      for (int k = 0; k < 2; ++k) PB.col(k) = in_plane(e, L.basis[v].col(k));
+      const auto in_plane = in_plane_of(e);
+      const Eigen::Matrix<double, 3, 2> PB = in_plane(L.basis[v]);
       D += PB.transpose() * PB;
-      const Eigen::Vector3d c_e = in_plane(e, p[c] - p[a] - L.basis[a] * L.offset[e].cast<double>());
-      rhs -= sign * (PB.transpose() * c_e);
+      const Eigen::Vector3d c_e = in_plane(p[c] - p[a] - L.basis[a] * L.offset[e].cast<double>());
+      rhs -= (v == a ? -1. : 1.) * (PB.transpose() * c_e);
     }
+    diagonal[v] = D;
     inverse_diagonal[v] = D.inverse();
     b[v] = rhs;
     x[v] = start;
   });
   auto apply = [&](const std::vector<Vector2>& in, std::vector<Vector2>& out) {
     parallel_for_each_index(nv, 0, [&](std::size_t v) {
-      Vector2 s = anchor * (gram(v) * in[v]);
+      Vector2 s = diagonal[v] * in[v];
       for (std::uint32_t e : vertex_edges[v]) {
         const std::uint32_t a = L.edge_vertices[e][0], c = L.edge_vertices[e][1];
-        const double sign = v == a ? -1. : 1.;
-        const Eigen::Vector3d w = in_plane(e, L.basis[c] * in[c] - L.basis[a] * in[a]);
-        s += sign * (L.basis[v].transpose() * w);
+        s -= v == a ? Vector2(coupling[e] * in[c]) : Vector2(coupling[e].transpose() * in[a]);
       }
       out[v] = s;
     });
