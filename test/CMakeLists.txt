@@ -162,7 +162,7 @@ add_test(NAME consumer.find_package
 set_tests_properties(consumer.find_package PROPERTIES TIMEOUT 1500 COST 1000 LABELS slow)
 
 # The examples run as documentation does: each checks its own result and fails with it.
-foreach(example extremal_metric_example power_mean_combiner scalar_hessian_metric)
+foreach(example extremal_metric_example power_mean_combiner scalar_hessian_metric jacobian_field)
   if(TARGET ${example})
     add_test(NAME example.${example} COMMAND ${example})
   endif()
