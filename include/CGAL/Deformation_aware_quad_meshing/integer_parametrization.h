@@ -392,9 +392,10 @@ void remove_flips(const Domain& d, Integer_lattice& L, Integer_parametrization_r
 /// take chords: on a part a few cells around (a hand, an ear) free points sank
 /// a cell into it and slid off its tip (QuadriFlow's fixed-offset solve also
 /// keeps each point in a tangent plane, of a representative vertex).
-/// Jacobi-preconditioned conjugate gradients on the 2 x 2 blocks, without
-/// forming the matrix; every product is a gather per vertex and every sum runs
-/// in vertex order, so the result does not depend on the thread count.
+/// Conjugate gradients on the normal matrix kept as its 2 x 2 blocks (one per
+/// vertex, one per edge; no sparse matrix is assembled), preconditioned by the
+/// vertex blocks; every product is a gather per vertex and every sum runs in
+/// vertex order, so the result does not depend on the thread count.
 template <typename Domain>
 std::vector<Eigen::Vector3d> solve_positions_with_offsets(const Domain& d, const Integer_lattice& L,
                                                           const std::vector<Eigen::Vector3d>& q, double anchor = 0.01,
