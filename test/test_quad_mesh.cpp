@@ -569,42 +569,93 @@ double total_length(const std::vector<std::array<Eigen::Vector3d, 2>>& segments)
 
 } // namespace
 
+struct Mouth_limits {
+  double boundary_offset;  // farthest quad boundary edge midpoint from the input's boundary / diagonal
+  double hausdorff_ratio;  // worst pose's Hausdorff distance over pose 0's
+};
+
+// A head whose lips touch in pose 0, meshed with the default options: in
+// every pose the quad boundary runs along the input's, no quad near a mouth
+// corner is poor, and the open poses are about as close as pose 0.
+void expect_mouth_opens_cleanly(const DAQM::Mouth_example& shape, double faces, const Mouth_limits& limit) {
+  const Poses poses = DAQM::make_mouth_poses(3, shape);
+  const Mesh& ref = poses.reference_mesh();
+  Mesh quad;
+  const auto r = DAQM::quadrangulate_poses(ref, poses, quad, DAQM::parameters::number_of_output_faces(faces));
+  const Topology t = topology(quad);
+  ASSERT_TRUE(t.valid);
+  EXPECT_EQ(t.quads, t.faces);
+  EXPECT_EQ(t.euler_characteristic, 1);  // a sphere with one hole
+  const DAQM::Quad_mesh_evaluation e = DAQM::evaluate_quad_mesh(ref, poses, quad, r.embedding);
+  const double diag = e.bounding_box_diagonal;
+  // The quads within a tenth of the radius of a mouth corner.
+  std::vector<Mesh::Face_index> at_corners;
+  for (Mesh::Face_index f : quad.faces())
+    for (Vertex v : quad.vertices_around_face(quad.halfedge(f))) {
+      const Point& p = quad.point(v);
+      if (std::abs(p.z()) < 0.1 * shape.radius &&
+          std::abs(std::abs(std::atan2(p.y(), p.x())) - shape.mouth_half_width) * shape.radius < 0.1 * shape.radius) {
+        at_corners.push_back(f);
+        break;
+      }
+    }
+  ASSERT_FALSE(at_corners.empty());
+  for (std::size_t i = 0; i < poses.number_of_poses(); ++i) {
+    Mesh input = ref, moved = quad;
+    for (Vertex v : input.vertices()) input.point(v) = poses.positions(i)[std::size_t(v)];
+    DAQM::deform_to_pose(r.embedding, ref, poses.pose_point_map(i), moved, moved.points());
+    const auto input_boundary = boundary_segments(input), quad_boundary = boundary_segments(moved);
+    double off = 0.;
+    for (const auto& [a, b] : quad_boundary) off = std::max(off, distance_to_segments(0.5 * (a + b), input_boundary));
+    EXPECT_LT(off, limit.boundary_offset * diag) << "pose " << i;
+    EXPECT_NEAR(total_length(quad_boundary), total_length(input_boundary), 0.05 * total_length(input_boundary)) << "pose " << i;
+    Mesh corners;
+    std::map<Vertex, Vertex> copied;
+    for (Mesh::Face_index f : at_corners) {
+      std::vector<Vertex> q;
+      for (Vertex v : moved.vertices_around_face(moved.halfedge(f))) {
+        auto [it, added] = copied.try_emplace(v, Vertex());
+        if (added) it->second = corners.add_vertex(moved.point(v));
+        q.push_back(it->second);
+      }
+      corners.add_face(q);
+    }
+    EXPECT_GE(DAQM::quad_shape_statistics(corners, corners.points()).scaled_jacobian_min, 0.2) << "pose " << i;
+  }
+  EXPECT_LT(e.worst.hausdorff_relative, limit.hausdorff_ratio * e.poses[0].hausdorff_relative);
+}
+
 TEST(QuadMesh, AMouthShutInPoseZeroOpensWithoutQuadsAcrossIt) {
   // Lips that touch in pose 0: a quad vertex of one lip must not be located
   // on the other (global closest points cannot tell them apart), or the open
   // pose fills the mouth with stretched quads. Measured at 4000 quads with
   // closest-point locating: mouth loop 4.64 against the input's 3.06 in the
   // open pose, boundary edge midpoints up to 3.9 % of the diagonal off the
-  // input's boundary, Hausdorff 145 x pose 0's.
-  const Poses poses = DAQM::make_mouth_poses(3);
-  const Mesh& ref = poses.reference_mesh();
-  Mesh quad;
-  const auto r = DAQM::quadrangulate_poses(ref, poses, quad, DAQM::parameters::number_of_output_faces(4000.));
-  const Topology t = topology(quad);
-  ASSERT_TRUE(t.valid);
-  EXPECT_EQ(t.quads, t.faces);
-  EXPECT_EQ(t.euler_characteristic, 1);  // a sphere with one hole
-  const DAQM::Quad_mesh_evaluation e = DAQM::evaluate_quad_mesh(ref, poses, quad, r.embedding);
-  for (std::size_t i = 0; i < poses.number_of_poses(); ++i) {
-    Mesh input = ref, moved = quad;
-    for (Vertex v : input.vertices()) input.point(v) = poses.positions(i)[std::size_t(v)];
-    DAQM::deform_to_pose(r.embedding, ref, poses.pose_point_map(i), moved, moved.points());
-    const auto input_boundary = boundary_segments(input), quad_boundary = boundary_segments(moved);
-    const double diag = e.bounding_box_diagonal;
-    double off = 0.;
-    for (const auto& [a, b] : quad_boundary) off = std::max(off, distance_to_segments(0.5 * (a + b), input_boundary));
-    // Chords of the lips in the open pose at 1000-4000 quads: 0.14-0.47 %
-    // of the diagonal (0.47 % at 4000) where a mouth corner's first edge was
-    // up to 3.5 cells long, 0.10-0.20 % (0.11 %) with the boundary vertices
-    // slid to even the edges out, 0.07-0.17 % (0.091 %) slid to balance the
-    // chords' sagittas over the poses (Boundary_chords).
-    EXPECT_LT(off, 0.001 * diag) << "pose " << i;
-    EXPECT_NEAR(total_length(quad_boundary), total_length(input_boundary), 0.05 * total_length(input_boundary)) << "pose " << i;
-  }
-  // Measured 1.0-4.0 x pose 0's Hausdorff distance at 1000-4000 quads (3.98
-  // at 4000: the chords at the mouth's corners), 1.0-1.44 x (1.12) with the
-  // boundary slid, 1.0-1.13 x (1.00) with the chords balanced.
-  EXPECT_LT(e.worst.hausdorff_relative, 2. * e.poses[0].hausdorff_relative);
+  // input's boundary, Hausdorff 145 x pose 0's. Chords of the lips in the
+  // open pose at 1000-4000 quads: 0.14-0.47 % of the diagonal (0.47 % at
+  // 4000) where a mouth corner's first edge was up to 3.5 cells long,
+  // 0.10-0.20 % (0.11 %) with the boundary vertices slid to even the edges
+  // out, 0.07-0.17 % (0.091 %) slid to balance the chords' sagittas over the
+  // poses (Boundary_chords). Hausdorff 1.0-4.0 x pose 0's at 1000-4000 quads
+  // (3.98 at 4000: the chords at the mouth's corners), 1.0-1.44 x (1.12) with
+  // the boundary slid, 1.0-1.13 x (1.00) with the chords balanced.
+  expect_mouth_opens_cleanly(DAQM::Mouth_example(), 4000., {0.001, 2.});
+}
+
+TEST(QuadMesh, AMouthOpeningWideKeepsItsCornerQuadsOnTheirLips) {
+  // Corners that open wide (the corner triangles stretch 3.5 times): a
+  // boundary vertex next to a corner, on the lip its boundary neighbours are
+  // on in the clean-up, was put on the other lip by projections that took a
+  // point nearer by rounding alone (the lips coincide in pose 0), and its
+  // boundary edge crossed the open mouth: Hausdorff 18 x pose 0's at 4000
+  // quads, a folded quad at the corner. Now 3.4 x (the open lips' quads are
+  // no smaller than the shut ones': the lattice does not refine along a
+  // boundary), the farthest boundary midpoint 0.20 % of the diagonal off.
+  DAQM::Mouth_example wide;
+  wide.max_opening = 0.6;
+  wide.corner_exponent = 0.3;
+  wide.lip_falloff = 1.5;
+  expect_mouth_opens_cleanly(wide, 4000., {0.0025, 4.});
 }
 
 namespace {
@@ -686,6 +737,31 @@ TEST(QuadMesh, BoundaryPointsKeepToTheirOwnLipOfAShutSlit) {
   // No chord across the cusp, from one lip to the other.
   EXPECT_TRUE(std::isnan(chords.sagitta(along(Eigen::Vector3d(1.5, 0.05, 0.), slit_face[{1, 0}], 0),
                                         along(Eigen::Vector3d(1.5, -0.05, 0.), slit_face[{1, -1}], 0))));
+  // A point located on the lower lip between two of the upper lip is put on
+  // the upper lip at the same place; between two of its own lip it stays.
+  const auto upper_a = along(Eigen::Vector3d(0.5, 0.05, 0.), slit_face[{0, 0}], 64);
+  const auto upper_b = along(Eigen::Vector3d(2.5, 0.05, 0.), slit_face[{2, 0}], 64);
+  const auto lower_a = along(Eigen::Vector3d(0.5, -0.05, 0.), slit_face[{0, -1}], 64);
+  const auto lower_b = along(Eigen::Vector3d(2.5, -0.05, 0.), slit_face[{2, -1}], 64);
+  const auto lower_mid = along(Eigen::Vector3d(1.5, -0.05, 0.), slit_face[{1, -1}], 64);
+  ASSERT_TRUE(on_upper_lip(upper_a.face) && on_upper_lip(upper_b.face) && on_lower_lip(lower_mid.face));
+  DAQM::internal::Boundary_point moved;
+  ASSERT_TRUE(chords.on_neighbours_stretch(upper_a, lower_mid, upper_b, moved));
+  EXPECT_TRUE(on_upper_lip(moved.face)) << "face " << moved.face;
+  EXPECT_NEAR((chords.point(moved) - Eigen::Vector3d(1.5, 0., 0.)).norm(), 0., 1e-12);
+  ASSERT_TRUE(chords.on_neighbours_stretch(lower_a, lower_mid, lower_b, moved));
+  EXPECT_EQ(moved.face, lower_mid.face);
+  // The cusp is joined to both lips, whichever lip it was located on: a
+  // point between it and the upper lip goes to the upper lip (a mouth corner).
+  const auto cusp = along(Eigen::Vector3d(0., -0.05, 0.), slit_face[{0, -1}], 64);
+  ASSERT_NEAR(chords.point(cusp).norm(), 0., 1e-12);
+  EXPECT_TRUE(chords.joined(cusp, upper_b) && chords.joined(upper_b, cusp) && chords.joined(cusp, lower_b));
+  EXPECT_FALSE(chords.joined(lower_mid, upper_b));
+  const auto lower_near_cusp = along(Eigen::Vector3d(0.5, -0.05, 0.), slit_face[{0, -1}], 64);
+  ASSERT_TRUE(chords.on_neighbours_stretch(cusp, lower_near_cusp, upper_b, moved));
+  EXPECT_TRUE(on_upper_lip(moved.face)) << "face " << moved.face;
+  // Neighbours on two lips and no corner between: no point serves.
+  EXPECT_FALSE(chords.on_neighbours_stretch(lower_b, lower_mid, upper_b, moved));
   expect_same_adjacency_from_triangles(d);
 }
 

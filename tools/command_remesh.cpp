@@ -110,6 +110,7 @@ void run_remesh(Remesh_options& o) {
                     {"edge_rotations", c.edge_rotations}, {"vertex_splits", c.vertex_splits}, {"passes", c.passes},
                     {"relaxed_vertices", c.relaxed_vertices}, {"settled_vertices", c.settled_vertices},
                     {"slid_boundary_vertices", c.slid_boundary_vertices},
+                    {"boundary_vertices_put_on_their_lip", c.boundary_vertices_put_on_their_lip},
                     {"untangled_vertices", c.untangled_vertices},
                     {"mended_folds", c.mended_folds},
                     {"captured_points", c.captured_points},

@@ -24,10 +24,24 @@ void add_example_poses_command(CLI::App& app) {
   cmd->add_option("--out", *out, "Output folder (files 0000.obj, 0001.obj, ...)")->required()->check(writable_folder());
   cmd->add_option("--poses", *poses, "Number of poses, including the straight reference")->capture_default_str()->check(CLI::Range(1, 10000));
   cmd->add_option("--bend", *bend, "Elbow angle of the last pose, degrees (arm)")->capture_default_str()->check(CLI::Range(0., 170.));
+  auto opening = std::make_shared<double>(DAQM::Mouth_example().max_opening);
+  auto corner = std::make_shared<double>(DAQM::Mouth_example().corner_exponent);
+  cmd->add_option("--opening", *opening, "How far each lip moves in the last pose, in radii (mouth)")
+      ->capture_default_str()->check(CLI::Range(0., 1.));
+  cmd->add_option("--corner-exponent", *corner,
+                  "Exponent of the opening's profile across the mouth: 2 opens the corners gently, "
+                  "1 or less wide (mouth)")->capture_default_str()->check(CLI::Range(0.25, 8.));
+  auto falloff = std::make_shared<double>(DAQM::Mouth_example().lip_falloff);
+  cmd->add_option("--lip-falloff", *falloff, "Latitude, radians, over which the opening fades away from the lips (mouth)")
+      ->capture_default_str()->check(CLI::Range(0.1, 1.5));
   cmd->callback([=] {
     DAQM::Arm_example a;
     a.max_bend_degrees = *bend;
-    const auto files = DAQM::write_pose_set(*shape == "mouth" ? DAQM::make_mouth_poses(*poses) : DAQM::make_arm_poses(*poses, a), *out);
+    DAQM::Mouth_example m;
+    m.max_opening = *opening;
+    m.corner_exponent = *corner;
+    m.lip_falloff = *falloff;
+    const auto files = DAQM::write_pose_set(*shape == "mouth" ? DAQM::make_mouth_poses(*poses, m) : DAQM::make_arm_poses(*poses, a), *out);
     std::cout << "wrote " << files.size() << " poses to " << *out << '\n';
   });
 }

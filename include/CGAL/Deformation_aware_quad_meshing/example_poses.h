@@ -96,6 +96,11 @@ struct Mouth_example {
   double mouth_half_width = 0.6;     ///< half the mouth's angular width, radians
   double max_opening = 0.35;         ///< how far each lip moves (along z) in the last pose
   double lip_falloff = 0.7;          ///< latitude, radians, over which the opening fades
+  /// The opening across the mouth is `cos(pi / 2 * t)^corner_exponent` at a
+  /// fraction `t` of the half-width: 2 lets the corners open gently, 1 or
+  /// less opens them wide, so that the triangles at a corner stretch several
+  /// times (the case where quads make webs across the corner).
+  double corner_exponent = 2.;
 };
 
 /// The head in `poses` poses: pose 0 with the mouth shut, then opening
@@ -151,7 +156,7 @@ Pose_set<Point> make_mouth_poses(std::size_t poses, const Mouth_example& a = Mou
       const Eigen::Vector3d& x = rest[v];
       const double t = std::atan2(x.y(), x.x()), lat = std::asin(std::clamp(x.z() / a.radius, -1., 1.));
       const double across = std::abs(t) / a.mouth_half_width, up = std::abs(lat) / a.lip_falloff;
-      const double bump = across < 1. ? std::pow(std::cos(pi / 2. * across), 2) : 0.;
+      const double bump = across < 1. ? std::pow(std::cos(pi / 2. * across), a.corner_exponent) : 0.;
       const double fade = up < 1. ? std::pow(1. - up, 2) : 0.;
       const Eigen::Vector3d y = x + Eigen::Vector3d(0., 0., side[v] * s * a.max_opening * bump * fade);
       p.emplace_back(y.x(), y.y(), y.z());

@@ -93,7 +93,12 @@ Quad_embedding<TriangleMesh> embed_on_sheets(
   e.locations.resize(num_vertices(quad_mesh));
   for (const auto& [w, v] : copied) {
     const Eigen::Vector3d p = to_vector(work.point(w));
-    const Sheet_location l = sheets.closest(p, surface_face.second ? surface_face.first[w] : std::uint32_t(-1));
+    // A face nearer by rounding alone is not taken: where two sheets coincide
+    // (the lips of a mouth shut in pose 0), a vertex that the clean-up put on
+    // one lip would often pass to the other, and its boundary edge would then
+    // cross the mouth in the poses that open it.
+    const Sheet_location l = sheets.closest(p, surface_face.second ? surface_face.first[w] : std::uint32_t(-1),
+                                            1e-12 * sheets.mesh_scale());
     e.locations[get(qim, v)] = {faces[l.face], {l.barycentric[0], l.barycentric[1], l.barycentric[2]}};
     if (l.distance > e.max_distance) {
       e.max_distance = l.distance;
@@ -350,6 +355,16 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     to = {chords.point(half), half.face};
     return true;
   };
+  const internal::Quad_cleanup::Boundary_sheet lip = [&](const internal::Quad_cleanup::Surface_point& previous,
+                                                         const internal::Quad_cleanup::Surface_point& at,
+                                                         const internal::Quad_cleanup::Surface_point& next, std::uint32_t& face) {
+    internal::Boundary_point a, v, b, on;
+    if (!chords.locate(previous.point, previous.face, a) || !chords.locate(at.point, at.face, v) ||
+        !chords.locate(next.point, next.face, b) || !chords.on_neighbours_stretch(a, v, b, on))
+      return false;
+    face = on.face;
+    return true;
+  };
 
   // Position field and extraction, rescaling h until the face count fits.
   internal::Work_mesh best;
@@ -465,7 +480,7 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
                           [&](const Eigen::Vector3d& p, std::uint32_t face) {
                             return sheets.closest(p, face).distance <= 1e-9 * surface.mesh_scale;
                           })
-               .sliding_on_boundary(slide)
+               .sliding_on_boundary(slide, lip)
                .untangling(0.2, untangled_poses.size() + 1, pose_positions)
                .run(relaxation, relaxed, false);
     report.cleanup.captured_points = relaxed.captured_points;
@@ -473,6 +488,7 @@ Quadrangulation<TriangleMesh> quadrangulate_poses(const TriangleMesh& reference_
     report.cleanup.untangled_vertices = relaxed.untangled_vertices;
     report.cleanup.mended_folds = relaxed.mended_folds;
     report.cleanup.slid_boundary_vertices = relaxed.slid_boundary_vertices;
+    report.cleanup.boundary_vertices_put_on_their_lip = relaxed.boundary_vertices_put_on_their_lip;
     report.cleanup.reverted = report.cleanup.reverted || relaxed.reverted;
   }
   report.faces = best.number_of_faces();

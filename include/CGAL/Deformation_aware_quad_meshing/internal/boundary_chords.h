@@ -143,6 +143,38 @@ public:
     return out;
   }
 
+  /// Whether a and b lie on one stretch of boundary (within `max_edges`, no
+  /// corner between), or one is at a corner that the other's stretch ends in.
+  bool joined(const Boundary_point& a, const Boundary_point& b, int max_edges = 64) const {
+    std::vector<Step> path;
+    if (shorter_path(a, b, max_edges, path)) return true;
+    auto reaches = [&](const Boundary_point& from, const Boundary_point& corner) {
+      return at_corner(corner) && (point(locate_along(point(corner), from, max_edges)) - point(corner)).norm() <= 1e-9 * m_g.mesh_scale;
+    };
+    return reaches(a, b) || reaches(b, a);
+  }
+
+  /// The point of p's boundary stretch that both `previous` and `next` (its
+  /// neighbours along the quad boundary) are joined to (see `joined()`): `at`
+  /// itself, or the point at the same place on the other lip of a slit shut
+  /// in pose 0, where the two lips coincide and the vertex's face can name
+  /// either; false if neither is joined to both.
+  bool on_neighbours_stretch(const Boundary_point& previous, const Boundary_point& at, const Boundary_point& next,
+                             Boundary_point& out, int max_edges = 64) const {
+    out = at;
+    if (joined(at, previous, max_edges) && joined(at, next, max_edges)) return true;
+    const Eigen::Vector3d p = point(at);
+    for (const Boundary_point& from : {next, previous}) {
+      const Boundary_point twin = locate_along(p, from, max_edges);
+      if ((point(twin) - p).norm() > 1e-9 * m_g.mesh_scale) continue;
+      if (joined(twin, previous, max_edges) && joined(twin, next, max_edges)) {
+        out = twin;
+        return true;
+      }
+    }
+    return false;
+  }
+
   /// Pose 0 (reference) position of a boundary point.
   Eigen::Vector3d point(const Boundary_point& p) const {
     const auto& t = m_g.triangles[p.face];
@@ -263,6 +295,13 @@ private:
     }
     if (left.empty()) left.push_back({path.front().from, path.front().from, 0.});
     if (right.empty()) right.push_back({path.back().to, path.back().to, 0.});
+  }
+
+  /// Whether p is (within 1e-9 of the edge) at an end of its edge that is a
+  /// corner of the loop.
+  bool at_corner(const Boundary_point& p) const {
+    const auto& t = m_g.triangles[p.face];
+    return (p.t <= 1e-9 && m_corner[slot(t[p.side])]) || (p.t >= 1. - 1e-9 && m_corner[slot(t[(p.side + 1) % 3])]);
   }
 
   /// Turning angle over the mean of the two edges at boundary vertex v.

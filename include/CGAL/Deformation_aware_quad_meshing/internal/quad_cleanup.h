@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <map>
 #include <set>
 #include <vector>
 
@@ -38,6 +39,7 @@ struct Quad_cleanup_report {
   std::size_t captured_points = 0;     ///< vertices moved onto surface points the quads missed (protrusions)
   std::size_t settled_vertices = 0;    ///< vertices moved by projecting them again (onto sharp edges and corners)
   std::size_t slid_boundary_vertices = 0;  ///< boundary vertices slid along the boundary (edges evened out)
+  std::size_t boundary_vertices_put_on_their_lip = 0;  ///< boundary vertices moved, at the same point, onto the lip of a shut slit their boundary neighbours are on
   std::size_t untangled_vertices = 0;  ///< vertices moved to raise the worst quad around them (`untangling`)
   std::size_t mended_folds = 0;        ///< changes of connectivity at quads no move could unfold (`untangling`)
   long valence_energy_before = 0, valence_energy_after = 0;  ///< sum of (valence - 4)^2, interior vertices
@@ -80,9 +82,17 @@ public:
   /// boundary (see `slide_boundary()`); false: it stays.
   using Boundary_slide = std::function<bool(const Surface_point& previous, const Surface_point& at,
                                             const Surface_point& next, Surface_point& to)>;
-  /// The relaxation also slides boundary vertices along the boundary.
-  Quad_cleanup& sliding_on_boundary(Boundary_slide slide) {
+  /// The face of a reference boundary point at `at` on the stretch of
+  /// boundary of its two neighbours along the quad boundary, where `at.face`
+  /// is on another (see `keep_boundary_on_neighbours_stretch()`); false: it
+  /// stays.
+  using Boundary_sheet = std::function<bool(const Surface_point& previous, const Surface_point& at,
+                                            const Surface_point& next, std::uint32_t& face)>;
+  /// The relaxation also slides boundary vertices along the boundary, each
+  /// first put on its neighbours' stretch of it by `sheet`.
+  Quad_cleanup& sliding_on_boundary(Boundary_slide slide, Boundary_sheet sheet = {}) {
     m_boundary_slide = std::move(slide);
+    m_boundary_sheet = std::move(sheet);
     return *this;
   }
 
@@ -149,6 +159,7 @@ public:
       if (changed == 0) break;
     }
     report.valence_energy_after = valence_energy();
+    report.boundary_vertices_put_on_their_lip = keep_boundary_on_neighbours_stretch();
     report.slid_boundary_vertices = slide_boundary(4 * relaxation_iterations);
     report.relaxed_vertices = relax(relaxation_iterations);
     // Untangled before the capture, which then keeps the quads as good (in
@@ -168,6 +179,9 @@ public:
       if (mended == 0) break;
     }
     report.untangled_vertices = end_untangling();
+    // Again at the end: a projection onto the surface from a face of one lip
+    // can land on the other where the two coincide (next to a mouth corner).
+    report.boundary_vertices_put_on_their_lip += keep_boundary_on_neighbours_stretch();
     Mesh out;
     if (!write_output(out)) {
       report = Quad_cleanup_report{};
@@ -212,6 +226,7 @@ private:
   std::set<std::pair<std::uint32_t, std::uint32_t>> m_feature_edges;
   std::vector<Undo> m_log;
   Boundary_slide m_boundary_slide;
+  Boundary_sheet m_boundary_sheet;
   std::vector<Surface_point> m_capture;
   double m_capture_distance = 0.;
   Same_sheet m_same_sheet;
@@ -750,22 +765,9 @@ private:
   /// (1.5 stopped the vertex next to a 3.5-cell corner edge half way).
   std::size_t slide_boundary(int iterations) {
     if (!m_boundary_slide || iterations <= 0) return 0;
-    std::vector<std::array<std::uint32_t, 2>> along(m_point.size(), {none, none});  // previous, next
-    std::vector<int> border_in(m_point.size(), 0);
-    for (auto h : m_input.halfedges())
-      if (m_input.is_border(h)) {
-        const std::uint32_t a = std::uint32_t(m_input.source(h)), b = std::uint32_t(m_input.target(h));
-        along[b][0] = a;
-        along[a][1] = b;
-        ++border_in[b];
-      }
+    const std::vector<std::array<std::uint32_t, 2>> along = boundary_neighbours();
     std::vector<char> slides(m_point.size(), 0);
-    for (std::uint32_t v = 0; v < m_point.size(); ++v) {
-      const auto [a, b] = along[v];
-      if (border_in[v] != 1 || a == none || b == none || m_faces_of[v].empty()) continue;
-      if (is_line_corner(m_point[a] - m_point[v], m_point[b] - m_point[v])) continue;
-      slides[v] = 1;
-    }
+    for (std::uint32_t v = 0; v < m_point.size(); ++v) slides[v] = on_straight_boundary(v, along);
     for (const auto& [a, b] : m_feature_edges)
       if (!is_border_edge(a, b)) slides[a] = slides[b] = 0;
     std::vector<char> moved(m_point.size(), 0);
@@ -791,6 +793,59 @@ private:
       }
     }
     return std::size_t(std::count(moved.begin(), moved.end(), 1));
+  }
+  /// Each vertex's previous and next vertex along the boundary of the live
+  /// quads, against their orientation (none where it is not on it, or on it
+  /// more than once: a pinched boundary).
+  std::vector<std::array<std::uint32_t, 2>> boundary_neighbours() const {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> sides;  // directed edges of the quads
+    for (std::uint32_t f = 0; f < m_face.size(); ++f)
+      if (m_face_alive[f])
+        for (int k = 0; k < 4; ++k) ++sides[{m_face[f][k], m_face[f][(k + 1) % 4]}];
+    std::vector<std::array<std::uint32_t, 2>> along(m_point.size(), {none, none});
+    std::vector<int> border_in(m_point.size(), 0);
+    for (const auto& [e, n] : sides)
+      if (!sides.count({e.second, e.first})) {
+        const std::uint32_t a = e.second, b = e.first;  // the border halfedge runs against the quad's edge
+        along[b][0] = a;
+        along[a][1] = b;
+        ++border_in[b];
+      }
+    for (std::uint32_t v = 0; v < m_point.size(); ++v)
+      if (border_in[v] > 1) along[v] = {none, none};
+    return along;
+  }
+  /// A boundary vertex whose boundary goes straight on in pose 0 (not a
+  /// corner of the quad boundary, see `is_line_corner`).
+  bool on_straight_boundary(std::uint32_t v, const std::vector<std::array<std::uint32_t, 2>>& along) const {
+    const auto [a, b] = along[v];
+    return a != none && b != none && !m_faces_of[v].empty() &&
+           !is_line_corner(m_point[a] - m_point[v], m_point[b] - m_point[v]);
+  }
+
+  /// Where the lips of a slit shut in pose 0 coincide (a mouth), a boundary
+  /// vertex's face can be on either lip, and the extraction sometimes puts a
+  /// vertex next to a mouth corner on the lip its quad boundary neighbours are
+  /// not on: the boundary edge to its neighbour then crosses the mouth in
+  /// every pose that opens it (a web across the corner, measured on a mouth
+  /// opening wide: the open pose's Hausdorff distance 18 x pose 0's). Such a
+  /// vertex is moved onto the other lip at the same point, before the slide.
+  std::size_t keep_boundary_on_neighbours_stretch() {
+    if (!m_boundary_sheet) return 0;
+    const std::vector<std::array<std::uint32_t, 2>> along = boundary_neighbours();
+    std::size_t moved = 0;
+    for (std::uint32_t v = 0; v < m_point.size(); ++v) {
+      if (!on_straight_boundary(v, along) || m_surface_face[v] == none) continue;
+      const auto [a, b] = along[v];
+      std::uint32_t face = m_surface_face[v];
+      if (!m_boundary_sheet({m_point[a], m_surface_face[a]}, {m_point[v], m_surface_face[v]},
+                            {m_point[b], m_surface_face[b]}, face) ||
+          face == m_surface_face[v])
+        continue;
+      m_surface_face[v] = face;
+      ++moved;
+    }
+    return moved;
   }
   bool is_border_edge(std::uint32_t a, std::uint32_t b) const {
     const auto h = m_input.halfedge(Mesh::Vertex_index(a), Mesh::Vertex_index(b));

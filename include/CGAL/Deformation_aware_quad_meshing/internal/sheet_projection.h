@@ -93,9 +93,13 @@ class Sheet_projector {
 public:
   explicit Sheet_projector(const Triangle_geometry& d) : m_d(d), m_mark(d.number_of_faces(), 0) {}
 
+  /// The length scale of the surface (see `Triangle_geometry::mesh_scale`).
+  double mesh_scale() const { return m_d.mesh_scale; }
+
   /// The nearest point to p on the sheet of face `start` (any face when
-  /// `start` names none: then every face is tried).
-  Sheet_location closest(const Eigen::Vector3d& p, std::uint32_t start) const {
+  /// `start` names none: then every face is tried); another face must be
+  /// nearer than start's by more than `tie` to be taken.
+  Sheet_location closest(const Eigen::Vector3d& p, std::uint32_t start, double tie = 0.) const {
     if (start >= m_d.number_of_faces()) {
       Sheet_location best;
       for (std::uint32_t f = 0; f < m_d.number_of_faces(); ++f)
@@ -105,7 +109,7 @@ public:
     Sheet_location best = on_face(p, start);
     const double radius = best.distance * (1. + 1e-9) + 1e-12 * m_d.mesh_scale;
     for_each_face_near(p, start, radius, [&](const Sheet_location& l) {
-      if (l.distance < best.distance) best = l;
+      if (l.distance < best.distance - tie) best = l;
     });
     return best;
   }
